@@ -1,0 +1,192 @@
+//! What the subcommands share: range syntax, atomic writes, JSON on stdout, thread pools,
+//! progress bars and the mapping from errors to exit codes.
+
+use anyhow::{Context, Result, anyhow};
+use std::io::{IsTerminal, Write};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// Bad input from the user (a file, a flag value): exit code 2, message on stderr.
+#[derive(Debug)]
+pub(crate) struct InputError(pub(crate) String);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// Wraps a message as bad input (exit code 2).
+pub(crate) fn input_error(msg: impl Into<String>) -> anyhow::Error {
+    anyhow::Error::new(InputError(msg.into()))
+}
+
+/// Prints the error chain once on stderr and picks the exit code: 2 when any cause is an
+/// [`InputError`] (or a library error marked as bad input by [`is_input_error`]), else 1.
+pub(crate) fn report_error(err: &anyhow::Error) -> ExitCode {
+    let mut stderr = std::io::stderr().lock();
+    let _ = write!(stderr, "error: {err}");
+    for cause in err.chain().skip(1) {
+        let _ = write!(stderr, "\n  caused by: {cause}");
+    }
+    let _ = writeln!(stderr);
+    if err.chain().any(|c| c.downcast_ref::<InputError>().is_some()) {
+        ExitCode::from(2)
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+/// Parses the sweep-axis syntax of INTERFACE.md: `START:STOP:STEP` (STOP included when it lies
+/// on the grid, to 1e-9 of a step), a single value `6`, or a comma list `5,6,7`.
+/// `name` is the flag, used in error messages.
+pub(crate) fn parse_range(name: &str, text: &str) -> Result<Vec<f64>> {
+    let bad = |why: &str| input_error(format!("--{name} {text:?}: {why}"));
+    let num = |s: &str| -> Result<f64> {
+        let v: f64 = s
+            .trim()
+            .parse()
+            .map_err(|_| bad(&format!("{s:?} is not a number")))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(bad("values must be finite"))
+        }
+    };
+    let text_t = text.trim();
+    if text_t.is_empty() {
+        return Err(bad("empty range"));
+    }
+    if text_t.contains(':') {
+        let parts: Vec<&str> = text_t.split(':').collect();
+        if parts.len() != 3 {
+            return Err(bad("expected START:STOP:STEP"));
+        }
+        let (start, stop, step) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
+        if step <= 0.0 {
+            return Err(bad("STEP must be > 0"));
+        }
+        if stop < start {
+            return Err(bad("STOP must be >= START"));
+        }
+        let n_f = ((stop - start) / step + 1e-9).floor();
+        if n_f > 10_000_000.0 {
+            return Err(bad("more than 1e7 values on one axis"));
+        }
+        let n = n_f as usize;
+        // Values from the index, never by accumulation (deterministic, no drift).
+        Ok((0..=n).map(|k| start + k as f64 * step).collect())
+    } else {
+        text_t.split(',').map(num).collect()
+    }
+}
+
+/// Writes `bytes` to `path` atomically: a temporary file in the same folder, fsync, rename.
+/// An interrupted run never leaves a truncated file under the final name.
+pub(crate) fn atomic_write(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating folder {}", dir.display()))?;
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| anyhow!("{} is not a file path", path.display()))?
+        .to_string_lossy()
+        .into_owned();
+    let tmp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
+    {
+        let mut f = std::fs::File::create(&tmp)
+            .with_context(|| format!("creating temporary file {}", tmp.display()))?;
+        f.write_all(bytes)
+            .with_context(|| format!("writing {}", tmp.display()))?;
+        f.sync_all().ok();
+    }
+    std::fs::rename(&tmp, path).with_context(|| format!("renaming into {}", path.display()))?;
+    Ok(())
+}
+
+/// Prints exactly one JSON object (pretty, trailing newline) on stdout.
+pub(crate) fn print_json(value: &serde_json::Value) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    serde_json::to_writer_pretty(&mut out, value)?;
+    writeln!(out)?;
+    Ok(())
+}
+
+/// Writes a line of text on stdout (the CLI's only way to print, so the lint stays on).
+pub(crate) fn print_text(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    if !text.ends_with('\n') {
+        writeln!(out)?;
+    }
+    Ok(())
+}
+
+/// A local rayon pool with `threads` workers (0 or `None`: all cores). Libraries never build the
+/// global pool; the CLI runs its sweeps inside `pool.install(..)`.
+pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        if n > 0 {
+            b = b.num_threads(n);
+        }
+    }
+    b.build().context("building the thread pool")
+}
+
+/// A progress bar on stderr when stderr is a terminal, hidden otherwise.
+pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+    if std::io::stderr().is_terminal() {
+        let pb = indicatif::ProgressBar::new(len);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{msg:>12} [{elapsed_precise}] {wide_bar} {pos}/{len} ({eta})",
+        ) {
+            pb.set_style(style);
+        }
+        pb.set_message(what.to_string());
+        pb
+    } else {
+        indicatif::ProgressBar::hidden()
+    }
+}
+
+/// Formats a float for CSV/JSON text: Rust's shortest round-trip `Display` (lossless and
+/// deterministic); `None` becomes an empty cell.
+pub(crate) fn fmt_opt(v: Option<f64>) -> String {
+    match v {
+        Some(x) => format!("{x}"),
+        None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_syntax() {
+        assert_eq!(parse_range("mach", "5:7:0.5").unwrap(), vec![5.0, 5.5, 6.0, 6.5, 7.0]);
+        assert_eq!(parse_range("mach", "6").unwrap(), vec![6.0]);
+        assert_eq!(parse_range("mach", "5,6,7").unwrap(), vec![5.0, 6.0, 7.0]);
+        assert_eq!(parse_range("a", "-2:10:1").unwrap().len(), 13);
+        assert_eq!(parse_range("a", "0:1:0.3").unwrap().len(), 4);
+        assert!(parse_range("a", "0:1:0").is_err());
+        assert!(parse_range("a", "x").is_err());
+        assert!(parse_range("a", "1:0:1").is_err());
+        assert!(parse_range("a", "nan").is_err());
+    }
+
+    #[test]
+    fn atomic_write_replaces() {
+        let dir = std::env::temp_dir().join(format!("ahv-util-{}", std::process::id()));
+        let p = dir.join("x.txt");
+        atomic_write(&p, b"one").unwrap();
+        atomic_write(&p, b"two").unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"two");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}

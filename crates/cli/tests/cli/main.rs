@@ -1,0 +1,11 @@
+//! Tests that run the `ahv` binary: exit codes, `--help`, one JSON object on stdout, CSV headers,
+//! thread parity, atomic writes. One test binary, one module per area.
+
+mod aero;
+mod common;
+mod config;
+mod dynamics;
+mod engine;
+mod fit;
+mod geometry;
+mod reproduce;

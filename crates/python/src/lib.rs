@@ -1,0 +1,17 @@
+//! `ahv._ahv`: the pyo3 extension module of the `ahv` wheel. No physics here: wrappers, numpy
+//! conversions and the error mapping only; every function calls the Rust crates through the
+//! `ahv` facade. One file per area registers its functions.
+// pyo3's macros expand to unsafe code; this crate has no unsafe of its own.
+#![allow(unsafe_code)]
+
+mod errors;
+
+use pyo3::prelude::*;
+
+/// The extension module.
+#[pymodule]
+fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    errors::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Runs every test of the project on a fresh machine: Rust (unit, property, integration and CLI
+# tests, doctests, benches once as smoke tests) and Python (the wheel built by maturin, pytest
+# against independent references, mypy.stubtest). Creates its own virtual environment (.venv)
+# and installs the Python test dependencies from PyPI.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== cargo test (all crates but the pyo3 one; debug, doctests included)"
+cargo test --locked
+
+echo "== cargo test --benches (each criterion bench runs once as a smoke test)"
+cargo test --locked --benches
+
+echo "== release CLI (the Python tests compare the wheel with it)"
+cargo build --locked --release -p ahv-cli
+export AHV_BIN="$PWD/target/release/ahv"
+
+echo "== Python: virtual environment and test dependencies"
+PY="${PYTHON:-python3}"
+if [ ! -x .venv/bin/python ]; then
+    "$PY" -m venv .venv
+fi
+VPY="$PWD/.venv/bin/python"
+"$VPY" -m pip install --quiet --upgrade pip
+"$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy
+
+echo "== Python: build and install the wheel"
+"$VPY" -m pip install --quiet --force-reinstall --no-deps ./crates/python
+
+echo "== Python: pytest"
+"$VPY" -m pytest -q crates/python/tests
+
+echo "== Python: stubs match the module"
+"$VPY" -m mypy.stubtest ahv._ahv

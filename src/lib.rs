@@ -1,0 +1,20 @@
+//! # ahv: control-oriented modeling of air-breathing hypersonic vehicles
+//!
+//! A thin facade over the workspace crates, so that root `tests/` and `benches/` and downstream
+//! users reach the whole toolchain through one dependency:
+//!
+//! | module | crate | what it holds |
+//! |---|---|---|
+//! | [`gas`] | `ahv-gas` | perfect-gas relations, US76 atmosphere |
+//! | [`geometry`] | `ahv-geometry` | configuration, surfaces, panel meshes, PLOT3D/STL/SVG |
+//! | [`aero`] | `ahv-aero` | panel pressure methods, forces and moments, sweeps |
+//! | [`scramjet`] | `ahv-scramjet` | inlet, combustor, nozzle, engine tables |
+//! | [`fit`] | `ahv-fit` | term-structured least squares, model files |
+//! | [`dynamics`] | `ahv-dynamics` | 6-DOF, trim, corridor, linearization, MCAP |
+
+pub use ahv_aero as aero;
+pub use ahv_dynamics as dynamics;
+pub use ahv_fit as fit;
+pub use ahv_gas as gas;
+pub use ahv_geometry as geometry;
+pub use ahv_scramjet as scramjet;
