@@ -7,3 +7,5 @@
 //! `scramjet.md` §4, `dynamics.md` §3.
 //!
 //! This crate is being built (issue 3, issue 6): nothing here pretends to work yet.
+
+pub mod atmosphere;
