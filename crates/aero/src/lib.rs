@@ -4,4 +4,22 @@
 //! paper's §4.2 mix), Newtonian and tangent wedge selectable; forces and moments; superposed
 //! parallel sweeps over Mach, α, β, δe1, δe2, δr.
 //!
-//! This crate is being built (issue 3): nothing here pretends to work yet.
+//! ## Equations (gasdynamics-and-panels.md §2)
+//! Frames: geometry x aft, y starboard, z up (nose at the origin); body x forward, y starboard,
+//! z down, r_b = P(r_g − r_ref), P = diag(−1, 1, −1). The vehicle's velocity direction in the
+//! geometry frame is v̂ = (−cos α cos β, sin β, −sin α cos β); a panel with outward unit normal n̂
+//! has the impact angle sin δ = n̂·v̂ (δ > 0 windward: compression method; δ ≤ 0 leeward:
+//! expansion method). Per panel ΔC_F = −Cp A P n̂ / S and ΔC_M = P(r − r_ref) × ΔC_F, divided by
+//! (b, c, b) for (C_l, C_m, C_n). Wind axes: C_D = −(C_X cos α cos β + C_Y sin β + C_Z sin α cos β),
+//! C_L = C_X sin α − C_Z cos α, C_side = −C_X cos α sin β + C_Y cos β − C_Z sin α sin β.
+//! Cp (p − p∞), not p, is integrated, so open meshes and partial partitions are valid.
+#![warn(missing_docs)]
+
+pub mod cases;
+pub mod coefficients;
+pub mod error;
+pub mod kernel;
+
+pub use coefficients::{Coefficients, Condition};
+pub use error::{Error, Result};
+pub use kernel::{BodySums, PanelInput, PanelSet, RefGeometry};

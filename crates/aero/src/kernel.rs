@@ -1,0 +1,377 @@
+//! Panel storage (struct of arrays) and the force/moment integration kernel.
+//!
+//! A [`PanelSet`] holds, per panel, the outward unit normal in the geometry frame (for the
+//! inclination sin δ = n̂·v̂) and the force and moment *per unit Cp* already in body axes and
+//! already divided by the reference quantities:
+//!
+//! f_i = −A_i P n̂_i / S,  m_i = (P(r_i − r_ref) × f_i) ⊘ (b, c, b),  P = diag(−1, 1, −1),
+//!
+//! so that a flight condition costs, per panel, one dot product, one pressure coefficient and
+//! six multiply-adds: C_F = Σ Cp_i f_i, (C_l, C_m, C_n) = Σ Cp_i m_i
+//! (gasdynamics-and-panels.md §2.2). The geometry pass (this precomputation) is done once per
+//! shape and deflection state.
+//!
+//! Panels are stored in *groups* (one per mesh component). A group is summed in fixed-size
+//! chunks of [`CHUNK`] panels whose partial sums are added serially in chunk order, so a
+//! parallel evaluation of one big group ([`PanelSet::integrate_group_par`]) gives the same bits
+//! as the serial one, for any thread count.
+
+use crate::error::{Error, Result};
+use nalgebra::Vector3;
+
+/// Panels per chunk of the deterministic summation.
+pub const CHUNK: usize = 1024;
+
+/// Reference quantities of the coefficients: area, chord, span and the moment reference point
+/// (geometry frame: x aft, y starboard, z up).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefGeometry {
+    /// Reference area S [m²].
+    pub s_m2: f64,
+    /// Reference chord c_A [m] (pitching moment).
+    pub c_m: f64,
+    /// Reference span b_A [m] (rolling and yawing moments).
+    pub b_m: f64,
+    /// Moment reference point in the geometry frame [m].
+    pub moment_ref_m: Vector3<f64>,
+}
+
+impl RefGeometry {
+    /// Checks that S, c and b are finite and > 0 and the reference point is finite.
+    pub fn validate(&self) -> Result<()> {
+        for (name, v) in [("s_m2", self.s_m2), ("c_m", self.c_m), ("b_m", self.b_m)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(name, v, "finite and > 0"));
+            }
+        }
+        if !self.moment_ref_m.iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid(
+                "moment_ref_m",
+                format!("{:?}", self.moment_ref_m.as_slice()),
+                "finite coordinates",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One panel as the kernel needs it (geometry frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PanelInput {
+    /// Centroid [m].
+    pub centroid_m: Vector3<f64>,
+    /// Outward unit normal.
+    pub normal: Vector3<f64>,
+    /// Area [m²].
+    pub area_m2: f64,
+}
+
+/// Force and moment coefficients in body axes (x forward, y starboard, z down): forces on S,
+/// moments on (b, c, b). The sum over panels of Cp times the per-panel factors.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodySums {
+    /// (C_X, C_Y, C_Z).
+    pub f: [f64; 3],
+    /// (C_l, C_m, C_n).
+    pub m: [f64; 3],
+}
+
+impl BodySums {
+    /// Adds `other` component-wise.
+    #[inline]
+    pub fn add(&mut self, other: &BodySums) {
+        for k in 0..3 {
+            self.f[k] += other.f[k];
+            self.m[k] += other.m[k];
+        }
+    }
+}
+
+/// Result of integrating one group at one flight condition.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct GroupSums {
+    /// Force and moment coefficients.
+    pub sums: BodySums,
+    /// Panels whose pressure method fell back (detached shock, expansion past ν_max, ...).
+    pub fallback_panels: usize,
+}
+
+/// A contiguous run of panels: one component of a mesh.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Group {
+    /// The caller's key (the component index in the source mesh).
+    pub key: usize,
+    /// First panel.
+    pub start: usize,
+    /// One past the last panel.
+    pub end: usize,
+}
+
+/// Struct-of-arrays panel storage with the precomputed force and moment factors.
+#[derive(Clone, Debug, Default)]
+pub struct PanelSet {
+    nx: Vec<f64>,
+    ny: Vec<f64>,
+    nz: Vec<f64>,
+    fx: Vec<f64>,
+    fy: Vec<f64>,
+    fz: Vec<f64>,
+    mx: Vec<f64>,
+    my: Vec<f64>,
+    mz: Vec<f64>,
+    groups: Vec<Group>,
+}
+
+/// The direction of the vehicle's velocity in the geometry frame (x aft, y starboard, z up):
+/// v̂_g = (−cos α cos β, sin β, −sin α cos β) (gasdynamics-and-panels.md §2.1). A panel with
+/// outward normal n̂ has sin δ = n̂·v̂; δ > 0 is windward.
+pub fn velocity_direction_geometry(alpha_rad: f64, beta_rad: f64) -> [f64; 3] {
+    let (sa, ca) = alpha_rad.sin_cos();
+    let (sb, cb) = beta_rad.sin_cos();
+    [-ca * cb, sb, -sa * cb]
+}
+
+impl PanelSet {
+    /// An empty set.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Appends one group (component) of panels; returns its group index. Panels with a zero or
+    /// non-finite area or normal are rejected with an error naming the panel.
+    pub fn push_group(
+        &mut self,
+        key: usize,
+        panels: impl IntoIterator<Item = PanelInput>,
+        reference: &RefGeometry,
+    ) -> Result<usize> {
+        reference.validate()?;
+        let start = self.nx.len();
+        let inv_s = 1.0 / reference.s_m2;
+        let r0 = reference.moment_ref_m;
+        for (i, p) in panels.into_iter().enumerate() {
+            let n_len = p.normal.norm();
+            if !(p.area_m2.is_finite() && p.area_m2 >= 0.0) {
+                return Err(Error::invalid(
+                    &format!("panel {i} of group {key}: area_m2"),
+                    p.area_m2,
+                    "finite and >= 0",
+                ));
+            }
+            if !(n_len.is_finite() && (n_len - 1.0).abs() < 1e-6)
+                || !p.centroid_m.iter().all(|v| v.is_finite())
+            {
+                return Err(Error::invalid(
+                    &format!("panel {i} of group {key}: normal"),
+                    format!("{:?}", p.normal.as_slice()),
+                    "a finite unit vector and a finite centroid",
+                ));
+            }
+            let n = p.normal / n_len;
+            // Body axes: P = diag(-1, 1, -1).
+            let n_b = Vector3::new(-n.x, n.y, -n.z);
+            let d = p.centroid_m - r0;
+            let r_b = Vector3::new(-d.x, d.y, -d.z);
+            let f = -p.area_m2 * inv_s * n_b;
+            let m = r_b.cross(&f);
+            self.nx.push(n.x);
+            self.ny.push(n.y);
+            self.nz.push(n.z);
+            self.fx.push(f.x);
+            self.fy.push(f.y);
+            self.fz.push(f.z);
+            self.mx.push(m.x / reference.b_m);
+            self.my.push(m.y / reference.c_m);
+            self.mz.push(m.z / reference.b_m);
+        }
+        self.groups.push(Group {
+            key,
+            start,
+            end: self.nx.len(),
+        });
+        Ok(self.groups.len() - 1)
+    }
+
+    /// Number of panels.
+    pub fn len(&self) -> usize {
+        self.nx.len()
+    }
+
+    /// True when there are no panels.
+    pub fn is_empty(&self) -> bool {
+        self.nx.is_empty()
+    }
+
+    /// The groups in insertion order.
+    pub fn groups(&self) -> &[Group] {
+        &self.groups
+    }
+
+    /// Sum of area-weighted outward normals of all panels in the geometry frame, recovered from
+    /// the force factors (Σ A n̂; zero for a closed surface), in units of S [m²]·(1/S).
+    pub fn vector_area_over_s(&self) -> [f64; 3] {
+        let mut a = [0.0; 3];
+        for i in 0..self.len() {
+            // f = -A P n / S  =>  A n / S = -P f = (fx, -fy, fz).
+            a[0] += self.fx[i];
+            a[1] -= self.fy[i];
+            a[2] += self.fz[i];
+        }
+        a
+    }
+
+    /// Integrates one chunk `[lo, hi)` with the pressure laws `windward` (sin δ > 0) and
+    /// `leeward` (sin δ ≤ 0); each returns (Cp, fallback used).
+    #[inline]
+    fn integrate_range<W, L>(
+        &self,
+        lo: usize,
+        hi: usize,
+        v: [f64; 3],
+        windward: &W,
+        leeward: &L,
+    ) -> GroupSums
+    where
+        W: Fn(f64) -> (f64, bool),
+        L: Fn(f64) -> (f64, bool),
+    {
+        let (nx, ny, nz) = (&self.nx[lo..hi], &self.ny[lo..hi], &self.nz[lo..hi]);
+        let (fx, fy, fz) = (&self.fx[lo..hi], &self.fy[lo..hi], &self.fz[lo..hi]);
+        let (mx, my, mz) = (&self.mx[lo..hi], &self.my[lo..hi], &self.mz[lo..hi]);
+        let mut acc = [0.0f64; 6];
+        let mut fallback = 0usize;
+        for i in 0..nx.len() {
+            let s = nx[i] * v[0] + ny[i] * v[1] + nz[i] * v[2];
+            let s = s.clamp(-1.0, 1.0);
+            let (cp, fb) = if s > 0.0 { windward(s) } else { leeward(s) };
+            fallback += fb as usize;
+            acc[0] += cp * fx[i];
+            acc[1] += cp * fy[i];
+            acc[2] += cp * fz[i];
+            acc[3] += cp * mx[i];
+            acc[4] += cp * my[i];
+            acc[5] += cp * mz[i];
+        }
+        GroupSums {
+            sums: BodySums {
+                f: [acc[0], acc[1], acc[2]],
+                m: [acc[3], acc[4], acc[5]],
+            },
+            fallback_panels: fallback,
+        }
+    }
+
+    /// Integrates group `g` (index into [`groups`](Self::groups)) at the velocity direction `v`
+    /// (geometry frame, [`velocity_direction_geometry`]), serially in chunk order.
+    pub fn integrate_group<W, L>(&self, g: usize, v: [f64; 3], windward: W, leeward: L) -> GroupSums
+    where
+        W: Fn(f64) -> (f64, bool),
+        L: Fn(f64) -> (f64, bool),
+    {
+        let Group { start, end, .. } = self.groups[g];
+        let mut total = GroupSums::default();
+        let mut lo = start;
+        while lo < end {
+            let hi = (lo + CHUNK).min(end);
+            let part = self.integrate_range(lo, hi, v, &windward, &leeward);
+            total.sums.add(&part.sums);
+            total.fallback_panels += part.fallback_panels;
+            lo = hi;
+        }
+        total
+    }
+
+    /// As [`integrate_group`](Self::integrate_group), with the chunks evaluated in parallel on
+    /// the current rayon pool and added serially in chunk order: the same bits for any number of
+    /// threads. Worth it for one condition on a large mesh (≳ 10⁵ panels).
+    #[cfg(feature = "rayon")]
+    pub fn integrate_group_par<W, L>(
+        &self,
+        g: usize,
+        v: [f64; 3],
+        windward: W,
+        leeward: L,
+    ) -> GroupSums
+    where
+        W: Fn(f64) -> (f64, bool) + Sync,
+        L: Fn(f64) -> (f64, bool) + Sync,
+    {
+        use rayon::prelude::*;
+        let Group { start, end, .. } = self.groups[g];
+        let starts: Vec<usize> = (start..end).step_by(CHUNK).collect();
+        let parts: Vec<GroupSums> = starts
+            .par_iter()
+            .map(|&lo| self.integrate_range(lo, (lo + CHUNK).min(end), v, &windward, &leeward))
+            .collect();
+        let mut total = GroupSums::default();
+        for part in &parts {
+            total.sums.add(&part.sums);
+            total.fallback_panels += part.fallback_panels;
+        }
+        total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_ref() -> RefGeometry {
+        RefGeometry {
+            s_m2: 1.0,
+            c_m: 1.0,
+            b_m: 1.0,
+            moment_ref_m: Vector3::zeros(),
+        }
+    }
+
+    #[test]
+    fn flat_bottom_panel_inclination_is_alpha() {
+        // A bottom panel (outward normal -z in the geometry frame) sees sin δ = sin α cos β.
+        let (a, b) = (0.2f64, 0.1f64);
+        let v = velocity_direction_geometry(a, b);
+        let s = -v[2];
+        assert!((s - a.sin() * b.cos()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn single_panel_force_direction() {
+        // A bottom panel with Cp = 1 pushes the vehicle up: body C_Z = -A/S (z down).
+        let mut set = PanelSet::new();
+        set.push_group(
+            0,
+            [PanelInput {
+                centroid_m: Vector3::new(1.0, 0.0, -0.5),
+                normal: Vector3::new(0.0, 0.0, -1.0),
+                area_m2: 2.0,
+            }],
+            &unit_ref(),
+        )
+        .unwrap();
+        let r = set.integrate_group(
+            0,
+            velocity_direction_geometry(0.1, 0.0),
+            |_| (1.0, false),
+            |_| (0.0, false),
+        );
+        assert_eq!(r.sums.f, [0.0, 0.0, -2.0]);
+        // Panel 1 m aft of the reference (body x = -1), force up (body -z): nose-down? The force
+        // acts aft of the reference pushing up, so the nose goes down: C_m < 0.
+        // m = r_b x f = (-1, 0, 0.5) x (0, 0, -2) = (0*(-2) - 0.5*0, 0.5*0 - (-1)(-2), 0) = (0, -2, 0).
+        assert_eq!(r.sums.m, [0.0, -2.0, 0.0]);
+    }
+
+    #[test]
+    fn bad_panels_are_errors() {
+        let mut set = PanelSet::new();
+        let bad = PanelInput {
+            centroid_m: Vector3::zeros(),
+            normal: Vector3::new(0.0, 0.0, 0.0),
+            area_m2: 1.0,
+        };
+        assert!(set.push_group(0, [bad], &unit_ref()).is_err());
+        let mut r = unit_ref();
+        r.c_m = 0.0;
+        assert!(set.push_group(0, [], &r).is_err());
+    }
+}
