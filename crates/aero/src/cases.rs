@@ -267,13 +267,8 @@ mod tests {
             r1.sums.m[1] + dm.y / rf.c_m,
             r1.sums.m[2] + dm.z / rf.b_m,
         ];
-        for k in 0..3 {
-            assert!(
-                (r2.sums.m[k] - expect[k]).abs() < 1e-13,
-                "{k}: {} vs {}",
-                r2.sums.m[k],
-                expect[k]
-            );
+        for (got, want) in r2.sums.m.iter().zip(expect) {
+            assert!((got - want).abs() < 1e-13, "{got} vs {want}");
         }
     }
 

@@ -158,8 +158,9 @@ impl PanelSet {
                     "finite and >= 0",
                 ));
             }
-            if !(n_len.is_finite() && (n_len - 1.0).abs() < 1e-6)
-                || !p.centroid_m.iter().all(|v| v.is_finite())
+            if !(n_len.is_finite()
+                && (n_len - 1.0).abs() < 1e-6
+                && p.centroid_m.iter().all(|v| v.is_finite()))
             {
                 return Err(Error::invalid(
                     &format!("panel {i} of group {key}: normal"),
