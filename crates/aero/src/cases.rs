@@ -182,6 +182,136 @@ pub fn flat_plate(chord_m: f64, span_m: f64, n_x: usize, n_y: usize) -> CaseMesh
     }
 }
 
+/// A toy vehicle for tests and benches of the sweep machinery: a sharp 8° cone body (fixed,
+/// 4 m) with its base, two all-moving thin flat-plate wings (left on δe1, right on δe2, hinge
+/// at x = 3 m) and an all-moving thin vertical tail plate on top (δr, hinge at x = 3.5 m).
+/// Signs follow the contract: +δe trailing edge down, +δr trailing edge to port.
+/// Reference: S = 1 m², c = 1 m, b = 2 m, moment reference (2.5, 0, 0) m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ToyVehicle {
+    /// Panels per edge of each surface (resolution).
+    pub n: usize,
+}
+
+/// Rotates `p` about the axis through `hinge` along unit `axis` by `angle_rad` (right hand).
+fn rotate(
+    p: Vector3<f64>,
+    hinge: Vector3<f64>,
+    axis: Vector3<f64>,
+    angle_rad: f64,
+) -> Vector3<f64> {
+    let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle_rad);
+    hinge + r * (p - hinge)
+}
+
+/// Thin plate (two faces) spanning corners `o + u s + w t`, s, t in [0, 1], n × n quads per
+/// face, rotated about (`hinge`, `axis`) by `angle_rad`; the first face's outward normal is
+/// along u × w.
+fn thin_plate(
+    o: Vector3<f64>,
+    u: Vector3<f64>,
+    w: Vector3<f64>,
+    n: usize,
+    hinge: Vector3<f64>,
+    axis: Vector3<f64>,
+    angle_rad: f64,
+) -> Vec<PanelInput> {
+    let nrm = rotate(u.cross(&w), Vector3::zeros(), axis, angle_rad);
+    let pt = |i: usize, j: usize| {
+        rotate(
+            o + u * (i as f64 / n as f64) + w * (j as f64 / n as f64),
+            hinge,
+            axis,
+            angle_rad,
+        )
+    };
+    let mut out = Vec::with_capacity(2 * n * n);
+    for side in [1.0, -1.0] {
+        for i in 0..n {
+            for j in 0..n {
+                if let Some(q) = quad_panel(
+                    pt(i, j),
+                    pt(i + 1, j),
+                    pt(i + 1, j + 1),
+                    pt(i, j + 1),
+                    side * nrm,
+                ) {
+                    out.push(q);
+                }
+            }
+        }
+    }
+    out
+}
+
+impl crate::sweep::MeshSource for ToyVehicle {
+    fn reference(&self) -> RefGeometry {
+        RefGeometry {
+            s_m2: 1.0,
+            c_m: 1.0,
+            b_m: 2.0,
+            moment_ref_m: Vector3::new(2.5, 0.0, 0.0),
+        }
+    }
+
+    fn components(
+        &self,
+        d: &crate::sweep::DeflectionsRad,
+    ) -> crate::error::Result<Vec<crate::sweep::ComponentPanels>> {
+        use crate::sweep::{ComponentPanels, Moves, PartKind};
+        let n = self.n.max(1);
+        let body = cone(8f64.to_radians(), 4.0, 2 * n, 4 * n);
+        let mut parts = body.parts.into_iter();
+        let (_, cone_panels) = parts.next().unwrap_or_default();
+        let (_, base_panels) = parts.next().unwrap_or_default();
+        let y_axis = Vector3::new(0.0, 1.0, 0.0);
+        let z_axis = Vector3::new(0.0, 0.0, 1.0);
+        let wing_hinge = Vector3::new(3.0, 0.0, 0.0);
+        // +δe (trailing edge down, toward -z) is a rotation of +δ about +y in this frame.
+        let left = thin_plate(
+            Vector3::new(2.5, -1.4, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 0.8, 0.0),
+            n,
+            wing_hinge,
+            y_axis,
+            d.de1_rad,
+        );
+        let right = thin_plate(
+            Vector3::new(2.5, 0.6, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 0.8, 0.0),
+            n,
+            wing_hinge,
+            y_axis,
+            d.de2_rad,
+        );
+        // +δr (trailing edge to port, toward -y) is a rotation of -δ about +z.
+        let tail = thin_plate(
+            Vector3::new(3.0, 0.0, 0.6),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 0.0, 0.6),
+            n,
+            Vector3::new(3.5, 0.0, 0.0),
+            z_axis,
+            -d.dr_rad,
+        );
+        let mk = |name: &str, moves, kind, panels| ComponentPanels {
+            name: name.to_string(),
+            moves,
+            kind,
+            panels,
+        };
+        Ok(vec![
+            mk("body", Moves::Fixed, PartKind::Airframe, cone_panels),
+            mk("base", Moves::Fixed, PartKind::Base, base_panels),
+            mk("left_wing", Moves::De1, PartKind::LiftingSurface, left),
+            mk("right_wing", Moves::De2, PartKind::LiftingSurface, right),
+            mk("tail", Moves::Dr, PartKind::LiftingSurface, tail),
+        ])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

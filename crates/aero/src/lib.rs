@@ -19,6 +19,7 @@ pub mod cases;
 pub mod coefficients;
 pub mod error;
 pub mod kernel;
+pub mod sweep;
 
 pub use coefficients::{Coefficients, Condition};
 pub use error::{Error, Result};

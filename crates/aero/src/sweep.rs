@@ -1,0 +1,712 @@
+//! Points and superposed sweeps over (Mach, α, β, δe1, δe2, δr).
+//!
+//! Local-inclination methods are exactly additive over components: a component's Cp depends
+//! only on its own panels and the free stream. The fixed airframe depends on (Mach, α, β) only;
+//! the left wing also on δe1, the right wing on δe2, the tail on δr. A sweep therefore builds
+//! the airframe once and each moving surface once per value of its own deflection (the geometry
+//! pass), evaluates every component once per (Mach, α, β) and per own deflection, and combines:
+//! the paper's 9 × 13 × 13 × 9 × 9 × 5 grid costs 1521 × (airframe + 9 wing + 9 wing + 5 tail)
+//! component evaluations instead of 616 005 whole-vehicle ones.
+//!
+//! The combination adds the per-component sums in the fixed component order, exactly as
+//! [`point_with`] does, so a superposed row equals the direct evaluation at the same point to
+//! round-off (bit-identical when the mesh of a moving surface depends only on its own
+//! deflection, as it must).
+//!
+//! Parallelism (feature `rayon`): over (Mach, α, β) triples with an order-preserving collect;
+//! each triple is evaluated serially. Output is identical for any thread count.
+
+use crate::coefficients::{Coefficients, Condition};
+use crate::error::{Error, Result};
+use crate::kernel::{
+    BodySums, GroupSums, PanelInput, PanelSet, RefGeometry, velocity_direction_geometry,
+};
+use std::collections::BTreeMap;
+
+/// Which deflection the panels of a component depend on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Moves {
+    /// Fixed airframe: depends on (Mach, α, β) only.
+    Fixed,
+    /// The left (port) wing, δe1.
+    De1,
+    /// The right (starboard) wing, δe2.
+    De2,
+    /// The vertical tail, δr.
+    Dr,
+}
+
+/// What kind of surface a component is, for the default method assignment (paper §4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PartKind {
+    /// Forebody, ramps, upper and side surfaces, cowl: Dahlem–Buck / Prandtl–Meyer.
+    Airframe,
+    /// Wings and tail: tangent cone / expansion.
+    LiftingSurface,
+    /// Base faces: the base-pressure option.
+    Base,
+}
+
+/// One aerodynamic component's panels at one deflection state.
+#[derive(Clone, Debug)]
+pub struct ComponentPanels {
+    /// Component name (the key of the per-component breakdown).
+    pub name: String,
+    /// Which deflection moves it.
+    pub moves: Moves,
+    /// Kind of surface.
+    pub kind: PartKind,
+    /// Panels (geometry frame).
+    pub panels: Vec<PanelInput>,
+}
+
+/// Deflections (radians): δe1 left wing, δe2 right wing, δr tail (+ trailing edge down for the
+/// wings, + trailing edge to port for the tail).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DeflectionsRad {
+    /// δe1 [rad].
+    pub de1_rad: f64,
+    /// δe2 [rad].
+    pub de2_rad: f64,
+    /// δr [rad].
+    pub dr_rad: f64,
+}
+
+impl DeflectionsRad {
+    /// Checks each deflection is finite with |δ| ≤ 90°.
+    pub fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("de1_deg", self.de1_rad),
+            ("de2_deg", self.de2_rad),
+            ("dr_deg", self.dr_rad),
+        ] {
+            if !(v.is_finite() && v.abs() <= std::f64::consts::FRAC_PI_2 + 1e-12) {
+                return Err(Error::invalid(name, v.to_degrees(), "-90 to 90"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Something that produces the aerodynamic components' panels for a deflection state: the
+/// vehicle, a user mesh, a test case. Component names, order, kinds and `moves` must not
+/// depend on the deflections, and a moving component's panels must depend only on its own
+/// deflection.
+pub trait MeshSource: Sync {
+    /// Reference area, lengths and moment reference point.
+    fn reference(&self) -> RefGeometry;
+    /// The aerodynamic components (only those integrated: the paper's Fig. 2 partition) at
+    /// `deflections`, in a fixed order.
+    fn components(&self, deflections: &DeflectionsRad) -> Result<Vec<ComponentPanels>>;
+}
+
+/// Pressure laws: per-Mach hoisted constants and the per-component integration.
+pub trait PressureLaws: Sync {
+    /// Constants hoisted per Mach number (Cp_max, ν(M∞), tables).
+    type AtMach: Sync + Send;
+    /// The resolved method choice of one component (windward and leeward laws).
+    type Choice: Copy + Sync + Send;
+    /// The constants at `mach`.
+    fn at_mach(&self, mach: f64) -> Self::AtMach;
+    /// The choice for a component named `name` of kind `kind`.
+    fn choice(&self, name: &str, kind: PartKind) -> Self::Choice;
+    /// Integrates group `g` of `set` at velocity direction `v` with `choice`.
+    fn integrate(
+        &self,
+        k: &Self::AtMach,
+        choice: Self::Choice,
+        set: &PanelSet,
+        g: usize,
+        v: [f64; 3],
+    ) -> GroupSums;
+}
+
+/// A constant Cp on windward panels and another on leeward ones: the cost floor of the kernel
+/// (streaming panels and summing forces), and a simple law for tests.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantCp {
+    /// Cp where sin δ > 0.
+    pub windward: f64,
+    /// Cp where sin δ ≤ 0.
+    pub leeward: f64,
+}
+
+impl PressureLaws for ConstantCp {
+    type AtMach = ();
+    type Choice = ();
+    fn at_mach(&self, _mach: f64) {}
+    fn choice(&self, _name: &str, _kind: PartKind) {}
+    fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
+        let (w, l) = (self.windward, self.leeward);
+        set.integrate_group(g, v, move |_| (w, false), move |_| (l, false))
+    }
+}
+
+/// Newtonian Cp = 2 sin²δ windward, 0 leeward (no Mach dependence): a closed-form law for
+/// tests that need inclination-dependent pressures without the `methods` module.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlainNewtonian;
+
+impl PressureLaws for PlainNewtonian {
+    type AtMach = ();
+    type Choice = ();
+    fn at_mach(&self, _mach: f64) {}
+    fn choice(&self, _name: &str, _kind: PartKind) {}
+    fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
+        set.integrate_group(g, v, |s| (2.0 * s * s, false), |_| (0.0, false))
+    }
+}
+
+/// The result of one flight condition.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AeroPoint {
+    /// The whole (aerodynamic-system) vehicle.
+    pub total: Coefficients,
+    /// Per component, by name.
+    pub components: BTreeMap<String, Coefficients>,
+    /// Panels whose method fell back (detached shock, expansion past ν_max, ...).
+    pub fallback_panels: usize,
+}
+
+/// Evaluates one flight condition directly (no superposition): builds the components at
+/// `deflections`, integrates each with its laws, adds them in component order.
+pub fn point_with<S: MeshSource + ?Sized, L: PressureLaws>(
+    source: &S,
+    laws: &L,
+    condition: &Condition,
+    deflections: &DeflectionsRad,
+) -> Result<AeroPoint> {
+    condition.validate()?;
+    deflections.validate()?;
+    let reference = source.reference();
+    let comps = source.components(deflections)?;
+    let mut set = PanelSet::new();
+    let mut choices = Vec::with_capacity(comps.len());
+    for (c, comp) in comps.iter().enumerate() {
+        set.push_group(c, comp.panels.iter().copied(), &reference)?;
+        choices.push(laws.choice(&comp.name, comp.kind));
+    }
+    let k = laws.at_mach(condition.mach);
+    let v = velocity_direction_geometry(condition.alpha_rad, condition.beta_rad);
+    let (a, b) = (condition.alpha_rad, condition.beta_rad);
+    let mut total = BodySums::default();
+    let mut fallback_panels = 0;
+    let mut components = BTreeMap::new();
+    for (g, comp) in comps.iter().enumerate() {
+        let r = laws.integrate(&k, choices[g], &set, g, v);
+        total.add(&r.sums);
+        fallback_panels += r.fallback_panels;
+        components.insert(comp.name.clone(), Coefficients::from_body(&r.sums, a, b));
+    }
+    Ok(AeroPoint {
+        total: Coefficients::from_body(&total, a, b),
+        components,
+        fallback_panels,
+    })
+}
+
+/// The axes of a tensor-grid sweep (SI, radians). Row order: nested as listed, Mach outermost,
+/// δr innermost.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SweepAxes {
+    /// Mach numbers.
+    pub mach: Vec<f64>,
+    /// Angles of attack [rad].
+    pub alpha_rad: Vec<f64>,
+    /// Sideslip angles [rad].
+    pub beta_rad: Vec<f64>,
+    /// Left-wing deflections [rad].
+    pub de1_rad: Vec<f64>,
+    /// Right-wing deflections [rad].
+    pub de2_rad: Vec<f64>,
+    /// Tail deflections [rad].
+    pub dr_rad: Vec<f64>,
+}
+
+impl SweepAxes {
+    /// Number of rows (the product of the axis lengths).
+    pub fn rows(&self) -> usize {
+        self.mach.len()
+            * self.alpha_rad.len()
+            * self.beta_rad.len()
+            * self.de1_rad.len()
+            * self.de2_rad.len()
+            * self.dr_rad.len()
+    }
+
+    /// Checks every axis is non-empty and every value is allowed (see [`Condition::validate`],
+    /// [`DeflectionsRad::validate`]); at most 10⁸ rows.
+    pub fn validate(&self) -> Result<()> {
+        for (name, axis) in [
+            ("mach", &self.mach),
+            ("alpha_deg", &self.alpha_rad),
+            ("beta_deg", &self.beta_rad),
+            ("de1_deg", &self.de1_rad),
+            ("de2_deg", &self.de2_rad),
+            ("dr_deg", &self.dr_rad),
+        ] {
+            if axis.is_empty() {
+                return Err(Error::invalid(name, "[]", "at least one value"));
+            }
+        }
+        let rows = self.rows();
+        if rows > 100_000_000 {
+            return Err(Error::invalid("rows", rows, "at most 1e8"));
+        }
+        for &mach in &self.mach {
+            for &alpha_rad in &self.alpha_rad {
+                for &beta_rad in &self.beta_rad {
+                    Condition {
+                        mach,
+                        alpha_rad,
+                        beta_rad,
+                    }
+                    .validate()?;
+                }
+            }
+        }
+        let n = self
+            .de1_rad
+            .len()
+            .max(self.de2_rad.len())
+            .max(self.dr_rad.len());
+        for i in 0..n {
+            let g = |v: &Vec<f64>| v.get(i).copied().unwrap_or(0.0);
+            DeflectionsRad {
+                de1_rad: g(&self.de1_rad),
+                de2_rad: g(&self.de2_rad),
+                dr_rad: g(&self.dr_rad),
+            }
+            .validate()?;
+        }
+        Ok(())
+    }
+}
+
+/// One row of a sweep (inputs in SI/radians, as in [`SweepAxes`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepRow {
+    /// Mach number.
+    pub mach: f64,
+    /// α [rad].
+    pub alpha_rad: f64,
+    /// β [rad].
+    pub beta_rad: f64,
+    /// δe1 [rad].
+    pub de1_rad: f64,
+    /// δe2 [rad].
+    pub de2_rad: f64,
+    /// δr [rad].
+    pub dr_rad: f64,
+    /// Whole-vehicle coefficients.
+    pub coefficients: Coefficients,
+    /// Panels that used a fallback in this row.
+    pub fallback_panels: usize,
+}
+
+/// The geometry pass of a superposed sweep: the fixed airframe once, each moving surface once
+/// per value of its own deflection.
+struct Prepared<C> {
+    /// Per component: (moves, choice).
+    comps: Vec<(Moves, C)>,
+    fixed: PanelSet,
+    /// Group index in `fixed` per component (fixed ones).
+    fixed_group: Vec<Option<usize>>,
+    /// Per deflection axis (De1, De2, Dr), per axis value: panel set and group per component.
+    moving: [Vec<(PanelSet, Vec<Option<usize>>)>; 3],
+}
+
+fn axis_index(m: Moves) -> Option<usize> {
+    match m {
+        Moves::Fixed => None,
+        Moves::De1 => Some(0),
+        Moves::De2 => Some(1),
+        Moves::Dr => Some(2),
+    }
+}
+
+fn prepare<S: MeshSource + ?Sized, L: PressureLaws>(
+    source: &S,
+    laws: &L,
+    axes: &SweepAxes,
+) -> Result<Prepared<L::Choice>> {
+    let reference = source.reference();
+    let base = source.components(&DeflectionsRad::default())?;
+    let comps: Vec<(Moves, L::Choice)> = base
+        .iter()
+        .map(|c| (c.moves, laws.choice(&c.name, c.kind)))
+        .collect();
+    let mut fixed = PanelSet::new();
+    let mut fixed_group = vec![None; base.len()];
+    for (c, comp) in base.iter().enumerate() {
+        if comp.moves == Moves::Fixed {
+            fixed_group[c] = Some(fixed.push_group(c, comp.panels.iter().copied(), &reference)?);
+        }
+    }
+    let mut moving: [Vec<(PanelSet, Vec<Option<usize>>)>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    for (ax, values) in [&axes.de1_rad, &axes.de2_rad, &axes.dr_rad]
+        .into_iter()
+        .enumerate()
+    {
+        let any = comps.iter().any(|(m, _)| axis_index(*m) == Some(ax));
+        for &val in values {
+            let mut d = DeflectionsRad::default();
+            match ax {
+                0 => d.de1_rad = val,
+                1 => d.de2_rad = val,
+                _ => d.dr_rad = val,
+            }
+            let mut set = PanelSet::new();
+            let mut groups = vec![None; base.len()];
+            if any {
+                let built = source.components(&d)?;
+                if built.len() != base.len()
+                    || built
+                        .iter()
+                        .zip(&base)
+                        .any(|(a, b)| a.name != b.name || a.moves != b.moves)
+                {
+                    return Err(Error::invalid(
+                        "mesh source",
+                        "components differ between deflection states",
+                        "the same component names and order for every deflection",
+                    ));
+                }
+                for (c, comp) in built.iter().enumerate() {
+                    if axis_index(comp.moves) == Some(ax) {
+                        groups[c] =
+                            Some(set.push_group(c, comp.panels.iter().copied(), &reference)?);
+                    }
+                }
+            }
+            moving[ax].push((set, groups));
+        }
+    }
+    Ok(Prepared {
+        comps,
+        fixed,
+        fixed_group,
+        moving,
+    })
+}
+
+/// All rows of one (Mach, α, β) triple, in (δe1, δe2, δr) nested order.
+#[allow(clippy::too_many_arguments)]
+fn triple_rows<L: PressureLaws>(
+    prep: &Prepared<L::Choice>,
+    laws: &L,
+    k: &L::AtMach,
+    axes: &SweepAxes,
+    mach: f64,
+    alpha_rad: f64,
+    beta_rad: f64,
+    out: &mut Vec<SweepRow>,
+) {
+    let v = velocity_direction_geometry(alpha_rad, beta_rad);
+    let nc = prep.comps.len();
+    // Per component: the sums of the fixed component, or per axis value of the moving one.
+    let mut fixed_sums: Vec<GroupSums> = vec![GroupSums::default(); nc];
+    let mut moving_sums: [Vec<Vec<GroupSums>>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    for (c, &(moves, choice)) in prep.comps.iter().enumerate() {
+        if axis_index(moves).is_none() {
+            if let Some(g) = prep.fixed_group[c] {
+                fixed_sums[c] = laws.integrate(k, choice, &prep.fixed, g, v);
+            }
+        }
+    }
+    for (ax, per_value) in prep.moving.iter().enumerate() {
+        moving_sums[ax] = per_value
+            .iter()
+            .map(|(set, groups)| {
+                let mut sums = vec![GroupSums::default(); nc];
+                for (c, g) in groups.iter().enumerate() {
+                    if let Some(g) = *g {
+                        sums[c] = laws.integrate(k, prep.comps[c].1, set, g, v);
+                    }
+                }
+                sums
+            })
+            .collect();
+    }
+    for (i1, &de1) in axes.de1_rad.iter().enumerate() {
+        for (i2, &de2) in axes.de2_rad.iter().enumerate() {
+            for (i3, &dr) in axes.dr_rad.iter().enumerate() {
+                let idx = [i1, i2, i3];
+                let mut total = BodySums::default();
+                let mut fallback_panels = 0;
+                for (c, &(moves, _)) in prep.comps.iter().enumerate() {
+                    let s = match axis_index(moves) {
+                        None => &fixed_sums[c],
+                        Some(ax) => &moving_sums[ax][idx[ax]][c],
+                    };
+                    total.add(&s.sums);
+                    fallback_panels += s.fallback_panels;
+                }
+                out.push(SweepRow {
+                    mach,
+                    alpha_rad,
+                    beta_rad,
+                    de1_rad: de1,
+                    de2_rad: de2,
+                    dr_rad: dr,
+                    coefficients: Coefficients::from_body(&total, alpha_rad, beta_rad),
+                    fallback_panels,
+                });
+            }
+        }
+    }
+}
+
+/// A superposed sweep over the tensor grid `axes` with the pressure laws `laws`, in row order
+/// (Mach outermost, δr innermost). With the `rayon` feature it runs on the current rayon pool
+/// (the caller's `pool.install`); the result does not depend on the number of threads.
+pub fn sweep_with<S: MeshSource + ?Sized, L: PressureLaws>(
+    source: &S,
+    laws: &L,
+    axes: &SweepAxes,
+) -> Result<Vec<SweepRow>> {
+    axes.validate()?;
+    let prep = prepare(source, laws, axes)?;
+    let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m));
+    let triples: Vec<(usize, usize, usize)> = (0..axes.mach.len())
+        .flat_map(|i| {
+            (0..axes.alpha_rad.len())
+                .flat_map(move |j| (0..axes.beta_rad.len()).map(move |k| (i, j, k)))
+        })
+        .collect();
+    let per_triple = axes.de1_rad.len() * axes.de2_rad.len() * axes.dr_rad.len();
+    let blocks: Vec<Vec<SweepRow>> = map_ordered(&triples, |&(i, j, k)| {
+        let mut out = Vec::with_capacity(per_triple);
+        triple_rows(
+            &prep,
+            laws,
+            &per_mach[i],
+            axes,
+            axes.mach[i],
+            axes.alpha_rad[j],
+            axes.beta_rad[k],
+            &mut out,
+        );
+        out
+    });
+    let mut rows = Vec::with_capacity(axes.rows());
+    for b in blocks {
+        rows.extend(b);
+    }
+    Ok(rows)
+}
+
+/// Order-preserving map, in parallel with the `rayon` feature.
+fn map_ordered<T: Sync, U: Send>(items: &[T], f: impl Fn(&T) -> U + Sync + Send) -> Vec<U> {
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        items.par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        items.iter().map(f).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cases::ToyVehicle;
+
+    fn axes_deg(m: &[f64], a: &[f64], b: &[f64], d1: &[f64], d2: &[f64], dr: &[f64]) -> SweepAxes {
+        let r = |v: &[f64]| v.iter().map(|x| x.to_radians()).collect::<Vec<_>>();
+        SweepAxes {
+            mach: m.to_vec(),
+            alpha_rad: r(a),
+            beta_rad: r(b),
+            de1_rad: r(d1),
+            de2_rad: r(d2),
+            dr_rad: r(dr),
+        }
+    }
+
+    fn rel_close(a: &Coefficients, b: &Coefficients, tol: f64) -> bool {
+        let scale = a
+            .six()
+            .iter()
+            .chain(b.six().iter())
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(1e-300);
+        a.six()
+            .iter()
+            .zip(b.six())
+            .all(|(x, y)| (x - y).abs() <= tol * scale)
+    }
+
+    #[test]
+    fn superposed_sweep_equals_direct_points() {
+        // Superposition is exact for local-inclination methods: 1e-12 relative (round-off; the
+        // component sums are added in the same order, so in practice the bits agree).
+        let toy = ToyVehicle { n: 4 };
+        let axes = axes_deg(
+            &[5.0],
+            &[-2.0, 4.0],
+            &[-3.0, 0.0, 5.0],
+            &[-20.0, 0.0, 15.0],
+            &[-10.0, 20.0],
+            &[-10.0, 0.0, 10.0],
+        );
+        let rows = sweep_with(&toy, &PlainNewtonian, &axes).unwrap();
+        assert_eq!(rows.len(), axes.rows());
+        for row in &rows {
+            let p = point_with(
+                &toy,
+                &PlainNewtonian,
+                &Condition {
+                    mach: row.mach,
+                    alpha_rad: row.alpha_rad,
+                    beta_rad: row.beta_rad,
+                },
+                &DeflectionsRad {
+                    de1_rad: row.de1_rad,
+                    de2_rad: row.de2_rad,
+                    dr_rad: row.dr_rad,
+                },
+            )
+            .unwrap();
+            assert!(
+                rel_close(&p.total, &row.coefficients, 1e-12),
+                "{row:?} vs {:?}",
+                p.total
+            );
+            assert_eq!(p.fallback_panels, row.fallback_panels);
+        }
+    }
+
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn sweep_is_thread_count_independent() {
+        let toy = ToyVehicle { n: 3 };
+        let axes = axes_deg(
+            &[5.0, 6.0],
+            &[0.0, 5.0],
+            &[-2.0, 2.0],
+            &[0.0, 10.0],
+            &[-5.0, 5.0],
+            &[0.0, 5.0],
+        );
+        let run = |t: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .unwrap();
+            pool.install(|| sweep_with(&toy, &PlainNewtonian, &axes).unwrap())
+        };
+        let one = run(1);
+        for t in [2, 3] {
+            let other = run(t);
+            let bits = |r: &[SweepRow]| {
+                r.iter()
+                    .flat_map(|x| x.coefficients.six().map(f64::to_bits))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&one), bits(&other));
+        }
+    }
+
+    #[test]
+    fn row_order_is_nested_mach_outermost() {
+        let toy = ToyVehicle { n: 1 };
+        let axes = axes_deg(
+            &[5.0, 7.0],
+            &[0.0, 1.0],
+            &[0.0],
+            &[0.0, 1.0],
+            &[0.0],
+            &[0.0, 2.0],
+        );
+        let rows = sweep_with(
+            &toy,
+            &ConstantCp {
+                windward: 0.1,
+                leeward: 0.0,
+            },
+            &axes,
+        )
+        .unwrap();
+        let m: Vec<f64> = rows.iter().map(|r| r.mach).collect();
+        assert_eq!(
+            m,
+            [
+                5.0, 5.0, 5.0, 5.0, 5.0, 5.0, 5.0, 5.0, 7.0, 7.0, 7.0, 7.0, 7.0, 7.0, 7.0, 7.0
+            ]
+        );
+        let dr: Vec<f64> = rows
+            .iter()
+            .take(4)
+            .map(|r| r.dr_rad.to_degrees().round())
+            .collect();
+        assert_eq!(dr, [0.0, 2.0, 0.0, 2.0]);
+        let de1: Vec<f64> = rows
+            .iter()
+            .take(4)
+            .map(|r| r.de1_rad.to_degrees().round())
+            .collect();
+        assert_eq!(de1, [0.0, 0.0, 1.0, 1.0]);
+    }
+
+    fn toy_point(a: f64, b: f64, d1: f64, d2: f64, dr: f64) -> AeroPoint {
+        point_with(
+            &ToyVehicle { n: 4 },
+            &PlainNewtonian,
+            &Condition {
+                mach: 6.0,
+                alpha_rad: a.to_radians(),
+                beta_rad: b.to_radians(),
+            },
+            &DeflectionsRad {
+                de1_rad: d1.to_radians(),
+                de2_rad: d2.to_radians(),
+                dr_rad: dr.to_radians(),
+            },
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn control_signs_follow_the_contract() {
+        let base = toy_point(2.0, 0.0, 0.0, 0.0, 0.0).total;
+        // Symmetric vehicle, β = 0, symmetric controls: no side force, roll or yaw.
+        assert!(
+            base.c_side.abs() < 1e-14 && base.c_roll.abs() < 1e-14 && base.c_yaw.abs() < 1e-14,
+            "{base:?}"
+        );
+        // Elevators down (aft of the reference): more lift, nose down.
+        let e = toy_point(2.0, 0.0, 5.0, 5.0, 0.0).total;
+        assert!(e.c_lift > base.c_lift && e.c_pitch < base.c_pitch);
+        // Left elevator down, right up: left wing lifts, right wing down: c_roll > 0.
+        assert!(toy_point(2.0, 0.0, 5.0, -5.0, 0.0).total.c_roll > 0.0);
+        // Rudder trailing edge to port: tail pushed to starboard, nose left: c_yaw < 0.
+        assert!(toy_point(2.0, 0.0, 0.0, 0.0, 5.0).total.c_yaw < 0.0);
+        // Sideslip (air from starboard) on an aft fin: weathercock stability c_yaw > 0.
+        assert!(toy_point(2.0, 3.0, 0.0, 0.0, 0.0).total.c_yaw > 0.0);
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        let toy = ToyVehicle { n: 1 };
+        let c = Condition {
+            mach: 0.5,
+            alpha_rad: 0.0,
+            beta_rad: 0.0,
+        };
+        let e = point_with(&toy, &PlainNewtonian, &c, &DeflectionsRad::default()).unwrap_err();
+        assert!(e.to_string().contains("mach"), "{e}");
+        let mut axes = axes_deg(&[6.0], &[0.0], &[0.0], &[0.0], &[0.0], &[0.0]);
+        axes.dr_rad.clear();
+        assert!(sweep_with(&toy, &PlainNewtonian, &axes).is_err());
+        axes.dr_rad.push(100f64.to_radians());
+        assert!(
+            sweep_with(&toy, &PlainNewtonian, &axes)
+                .unwrap_err()
+                .to_string()
+                .contains("dr_deg")
+        );
+    }
+}
