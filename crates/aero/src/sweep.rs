@@ -408,10 +408,9 @@ fn triple_rows<L: PressureLaws>(
     let mut fixed_sums: Vec<GroupSums> = vec![GroupSums::default(); nc];
     let mut moving_sums: [Vec<Vec<GroupSums>>; 3] = [Vec::new(), Vec::new(), Vec::new()];
     for (c, &(moves, choice)) in prep.comps.iter().enumerate() {
-        if axis_index(moves).is_none() {
-            if let Some(g) = prep.fixed_group[c] {
-                fixed_sums[c] = laws.integrate(k, choice, &prep.fixed, g, v);
-            }
+        // Only fixed components have a group in `prep.fixed`.
+        if let (None, Some(g)) = (axis_index(moves), prep.fixed_group[c]) {
+            fixed_sums[c] = laws.integrate(k, choice, &prep.fixed, g, v);
         }
     }
     for (ax, per_value) in prep.moving.iter().enumerate() {

@@ -5,9 +5,24 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 
-create_exception!(_ahv, AhvError, PyException, "Base class of every error raised by ahv.");
-create_exception!(_ahv, ConfigError, AhvError, "A vehicle configuration is invalid (field, value, allowed range).");
-create_exception!(_ahv, InputError, AhvError, "An argument or input file is invalid.");
+create_exception!(
+    _ahv,
+    AhvError,
+    PyException,
+    "Base class of every error raised by ahv."
+);
+create_exception!(
+    _ahv,
+    ConfigError,
+    AhvError,
+    "A vehicle configuration is invalid (field, value, allowed range)."
+);
+create_exception!(
+    _ahv,
+    InputError,
+    AhvError,
+    "An argument or input file is invalid."
+);
 
 /// Adds the exception classes to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
