@@ -1,7 +1,37 @@
 //! # ahv-fit: term-structured least squares and model files
 //!
-//! The `--terms` language, least squares (faer), constrained fits (clarabel), RE reports (Eq. 1,
-//! Table 5), and the `ahv-model/1` file format for fitted and published models. Depends on no
-//! physics crate: columns and term lists in, coefficients and model files out.
+//! Columns and term lists in, coefficients and model files out; depends on no physics crate
+//! (the reason it is a crate of its own: the fits and the model format are shared by the CLI,
+//! the Python wheel and the dynamics, which must not pull in the panel methods).
 //!
-//! This crate is being built (issue 5): nothing here pretends to work yet.
+//! - [`terms`]: the `--terms` language (INTERFACE.md), parsed once into a compiled stack
+//!   program; evaluating a row does no string work.
+//! - [`model`]: the `ahv-model/1` file ([`Model`], [`VehicleData`], [`Validity`]), evaluation of
+//!   the twelve coefficients of Eqs. 2–13 and the totals of Eqs. 14–17:
+//!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
+//! - [`paper`]: the paper's published model with its [`Readings`] switches.
+//!
+//! Angles in the fitted polynomials are in degrees (the paper's Eqs. 2–13 take degrees; STYLE.md
+//! §3 exception), altitude in km, `phi` = δT.
+//!
+//! ```
+//! use ahv_fit::{Model, ModelInputs, Readings};
+//! let m = Model::paper(&Readings::default());
+//! let o = m.eval(&ModelInputs { mach: 6.0, alpha_deg: 4.0, altitude_km: 30.0, phi: 0.5, ..Default::default() });
+//! // paper-model.md §6: C_L = 0.4968 at Ma 6, α 4°, δT 0.5 (4 decimals).
+//! assert!((o.c_lift - 0.4968).abs() < 1e-4);
+//! assert_eq!(o.c_lift, o.c_lift_a + o.c_lift_e);
+//! ```
+
+pub mod error;
+pub mod model;
+pub mod paper;
+pub mod terms;
+
+pub use error::{Error, Result};
+pub use model::{
+    COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, ModelInputs, ModelOutputs,
+    VARIABLES, Validity, VehicleData,
+};
+pub use paper::{READINGS, Readings, TABLE5_RE_PERCENT};
+pub use terms::{Term, TermList};

@@ -1,0 +1,888 @@
+//! The `--terms` language (INTERFACE.md, `ahv fit`): a comma-separated list of terms, each an
+//! expression over named variables, parsed once and compiled to a small stack program so that
+//! evaluating a row does no string work.
+//!
+//! Grammar (whitespace is ignored):
+//! ```text
+//! list    := term ("," term)*
+//! term    := sum
+//! sum     := ["+" | "-"] product (("+" | "-") product)*
+//! product := power (("*" | "/") power)*
+//! power   := primary ["^" ["+" | "-"] NUMBER]
+//! primary := NUMBER | NAME | FUNC "(" sum ")" | "(" sum ")"
+//! FUNC    := "sqrt" | "cos" | "sin"
+//! NAME    := [A-Za-z_][A-Za-z0-9_]*
+//! ```
+//! `cos(x)` and `sin(x)` take their argument in **degrees** when it refers to variables whose
+//! names end in `_deg` (all of them must then end in `_deg`; variables inside a nested function
+//! call do not count), and in radians otherwise; the
+//! degree conversion is `x.to_radians()`. Integer exponents use exact repeated multiplication
+//! (`powi`), others `powf`.
+//!
+//! Weak points: no implicit multiplication (`2mach` is an error), one argument per function, and
+//! the degree rule is decided by variable names only.
+
+use crate::error::{Error, Result};
+use std::fmt;
+
+/// A function of the term language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Func {
+    /// Square root.
+    Sqrt,
+    /// Cosine (degrees for `_deg` arguments).
+    Cos,
+    /// Sine (degrees for `_deg` arguments).
+    Sin,
+}
+
+impl Func {
+    fn name(self) -> &'static str {
+        match self {
+            Func::Sqrt => "sqrt",
+            Func::Cos => "cos",
+            Func::Sin => "sin",
+        }
+    }
+}
+
+/// The parsed form of one term (variables still by name).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    /// A number.
+    Num(f64),
+    /// A variable by name.
+    Var(String),
+    /// Negation.
+    Neg(Box<Expr>),
+    /// Sum of two expressions.
+    Add(Box<Expr>, Box<Expr>),
+    /// Difference of two expressions.
+    Sub(Box<Expr>, Box<Expr>),
+    /// Product.
+    Mul(Box<Expr>, Box<Expr>),
+    /// Quotient.
+    Div(Box<Expr>, Box<Expr>),
+    /// Power with a constant exponent.
+    Pow(Box<Expr>, f64),
+    /// A function; `deg` is true when the argument is in degrees.
+    Call(Func, Box<Expr>, bool),
+}
+
+impl Expr {
+    fn collect_vars<'a>(&'a self, out: &mut Vec<&'a str>) {
+        match self {
+            Expr::Num(_) => {}
+            Expr::Var(n) => out.push(n),
+            Expr::Neg(a) | Expr::Pow(a, _) | Expr::Call(_, a, _) => a.collect_vars(out),
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                a.collect_vars(out);
+                b.collect_vars(out);
+            }
+        }
+    }
+
+    /// Variables outside nested function calls (a function's result has no unit).
+    fn collect_vars_shallow<'a>(&'a self, out: &mut Vec<&'a str>) {
+        match self {
+            Expr::Num(_) | Expr::Call(..) => {}
+            Expr::Var(n) => out.push(n),
+            Expr::Neg(a) | Expr::Pow(a, _) => a.collect_vars_shallow(out),
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                a.collect_vars_shallow(out);
+                b.collect_vars_shallow(out);
+            }
+        }
+    }
+
+    /// Precedence for printing: 1 sum, 2 product, 3 power/unary, 4 atom.
+    fn prec(&self) -> u8 {
+        match self {
+            Expr::Add(..) | Expr::Sub(..) | Expr::Neg(_) => 1,
+            Expr::Mul(..) | Expr::Div(..) => 2,
+            Expr::Pow(..) => 3,
+            Expr::Num(v) if *v < 0.0 => 1,
+            _ => 4,
+        }
+    }
+
+    fn fmt_in(&self, f: &mut fmt::Formatter<'_>, min_prec: u8) -> fmt::Result {
+        let paren = self.prec() < min_prec;
+        if paren {
+            f.write_str("(")?;
+        }
+        match self {
+            Expr::Num(v) => write!(f, "{v}")?,
+            Expr::Var(n) => f.write_str(n)?,
+            Expr::Neg(a) => {
+                f.write_str("-")?;
+                a.fmt_in(f, 2)?;
+            }
+            Expr::Add(a, b) => {
+                a.fmt_in(f, 1)?;
+                f.write_str("+")?;
+                b.fmt_in(f, 2)?;
+            }
+            Expr::Sub(a, b) => {
+                a.fmt_in(f, 1)?;
+                f.write_str("-")?;
+                b.fmt_in(f, 2)?;
+            }
+            Expr::Mul(a, b) => {
+                a.fmt_in(f, 2)?;
+                f.write_str("*")?;
+                b.fmt_in(f, 3)?;
+            }
+            Expr::Div(a, b) => {
+                a.fmt_in(f, 2)?;
+                f.write_str("/")?;
+                b.fmt_in(f, 3)?;
+            }
+            Expr::Pow(a, e) => {
+                a.fmt_in(f, 4)?;
+                write!(f, "^{e}")?;
+            }
+            Expr::Call(func, a, _) => {
+                write!(f, "{}(", func.name())?;
+                a.fmt_in(f, 0)?;
+                f.write_str(")")?;
+            }
+        }
+        if paren {
+            f.write_str(")")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for Expr {
+    /// Canonical text: parses back to the same expression.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.fmt_in(f, 0)
+    }
+}
+
+/// One parsed term: its text (as given, trimmed) and its expression.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Term {
+    /// The text as given (trimmed); model files keep it.
+    pub text: String,
+    /// The parsed expression.
+    pub expr: Expr,
+}
+
+impl Term {
+    /// Parses one term; `index` (1-based) is used in error messages.
+    pub fn parse_indexed(text: &str, index: usize) -> Result<Term> {
+        let trimmed = text.trim();
+        let mut p = Parser {
+            chars: trimmed.chars().collect(),
+            pos: 0,
+            term: trimmed,
+            index,
+            depth: 0,
+        };
+        if p.chars.is_empty() {
+            return Err(p.error("empty term"));
+        }
+        let expr = p.sum()?;
+        p.skip_ws();
+        if p.pos < p.chars.len() {
+            return Err(p.error(&format!("unexpected {:?}", p.chars[p.pos])));
+        }
+        Ok(Term {
+            text: trimmed.to_string(),
+            expr,
+        })
+    }
+
+    /// Parses one term.
+    pub fn parse(text: &str) -> Result<Term> {
+        Term::parse_indexed(text, 1)
+    }
+
+    /// The variable names the term uses, in order of first appearance.
+    pub fn variables(&self) -> Vec<String> {
+        let mut v = Vec::new();
+        self.expr.collect_vars(&mut v);
+        let mut out: Vec<String> = Vec::new();
+        for n in v {
+            if !out.iter().any(|o| o == n) {
+                out.push(n.to_string());
+            }
+        }
+        out
+    }
+}
+
+struct Parser<'a> {
+    chars: Vec<char>,
+    pos: usize,
+    term: &'a str,
+    index: usize,
+    depth: usize,
+}
+
+/// Deepest nesting of parentheses and function calls the parser accepts.
+const MAX_NESTING: usize = 32;
+
+impl Parser<'_> {
+    fn error(&self, message: &str) -> Error {
+        Error::Parse {
+            index: self.index,
+            term: self.term.to_string(),
+            position: self.pos + 1,
+            message: message.to_string(),
+        }
+    }
+
+    fn skip_ws(&mut self) {
+        while self.pos < self.chars.len() && self.chars[self.pos].is_whitespace() {
+            self.pos += 1;
+        }
+    }
+
+    fn peek(&mut self) -> Option<char> {
+        self.skip_ws();
+        self.chars.get(self.pos).copied()
+    }
+
+    fn sum(&mut self) -> Result<Expr> {
+        self.depth += 1;
+        if self.depth > MAX_NESTING {
+            return Err(self.error(&format!("nested deeper than {MAX_NESTING} levels")));
+        }
+        let r = self.sum_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn sum_inner(&mut self) -> Result<Expr> {
+        let mut lhs = match self.peek() {
+            Some('-') => {
+                self.pos += 1;
+                let p = self.product()?;
+                match p {
+                    Expr::Num(v) => Expr::Num(-v),
+                    other => Expr::Neg(Box::new(other)),
+                }
+            }
+            Some('+') => {
+                self.pos += 1;
+                self.product()?
+            }
+            _ => self.product()?,
+        };
+        loop {
+            match self.peek() {
+                Some('+') => {
+                    self.pos += 1;
+                    let rhs = self.product()?;
+                    lhs = Expr::Add(Box::new(lhs), Box::new(rhs));
+                }
+                Some('-') => {
+                    self.pos += 1;
+                    let rhs = self.product()?;
+                    lhs = Expr::Sub(Box::new(lhs), Box::new(rhs));
+                }
+                _ => return Ok(lhs),
+            }
+        }
+    }
+
+    fn product(&mut self) -> Result<Expr> {
+        let mut lhs = self.power()?;
+        loop {
+            match self.peek() {
+                Some('*') => {
+                    self.pos += 1;
+                    let rhs = self.power()?;
+                    lhs = Expr::Mul(Box::new(lhs), Box::new(rhs));
+                }
+                Some('/') => {
+                    self.pos += 1;
+                    let rhs = self.power()?;
+                    lhs = Expr::Div(Box::new(lhs), Box::new(rhs));
+                }
+                _ => return Ok(lhs),
+            }
+        }
+    }
+
+    fn power(&mut self) -> Result<Expr> {
+        let mut base = self.primary()?;
+        while self.peek() == Some('^') {
+            self.pos += 1;
+            let neg = match self.peek() {
+                Some('-') => {
+                    self.pos += 1;
+                    true
+                }
+                Some('+') => {
+                    self.pos += 1;
+                    false
+                }
+                _ => false,
+            };
+            self.skip_ws();
+            if !matches!(self.chars.get(self.pos), Some(c) if c.is_ascii_digit() || *c == '.') {
+                return Err(self.error("expected a number after '^'"));
+            }
+            let e = self.number()?;
+            base = Expr::Pow(Box::new(base), if neg { -e } else { e });
+        }
+        Ok(base)
+    }
+
+    fn number(&mut self) -> Result<f64> {
+        let start = self.pos;
+        let n = self.chars.len();
+        let mut i = self.pos;
+        while i < n && (self.chars[i].is_ascii_digit() || self.chars[i] == '.') {
+            i += 1;
+        }
+        if i < n && (self.chars[i] == 'e' || self.chars[i] == 'E') {
+            let mut j = i + 1;
+            if j < n && (self.chars[j] == '+' || self.chars[j] == '-') {
+                j += 1;
+            }
+            if j < n && self.chars[j].is_ascii_digit() {
+                while j < n && self.chars[j].is_ascii_digit() {
+                    j += 1;
+                }
+                i = j;
+            }
+        }
+        let text: String = self.chars[start..i].iter().collect();
+        match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => {
+                self.pos = i;
+                Ok(v)
+            }
+            _ => Err(self.error(&format!("{text:?} is not a finite number"))),
+        }
+    }
+
+    fn primary(&mut self) -> Result<Expr> {
+        match self.peek() {
+            None => Err(self.error("expected a variable, number, function or '(' at the end")),
+            Some('(') => {
+                self.pos += 1;
+                let e = self.sum()?;
+                if self.peek() != Some(')') {
+                    return Err(self.error("expected ')'"));
+                }
+                self.pos += 1;
+                Ok(e)
+            }
+            Some(c) if c.is_ascii_digit() || c == '.' => Ok(Expr::Num(self.number()?)),
+            Some(c) if c.is_ascii_alphabetic() || c == '_' => {
+                let start = self.pos;
+                while self.pos < self.chars.len()
+                    && (self.chars[self.pos].is_ascii_alphanumeric() || self.chars[self.pos] == '_')
+                {
+                    self.pos += 1;
+                }
+                let name: String = self.chars[start..self.pos].iter().collect();
+                let func = match name.as_str() {
+                    "sqrt" => Some(Func::Sqrt),
+                    "cos" => Some(Func::Cos),
+                    "sin" => Some(Func::Sin),
+                    _ => None,
+                };
+                match (func, self.peek()) {
+                    (Some(func), Some('(')) => {
+                        let open = self.pos;
+                        self.pos += 1;
+                        let arg = self.sum()?;
+                        if self.peek() != Some(')') {
+                            return Err(self.error(&format!("expected ')' closing {name}(")));
+                        }
+                        self.pos += 1;
+                        let mut vars = Vec::new();
+                        arg.collect_vars_shallow(&mut vars);
+                        let n_deg = vars.iter().filter(|v| v.ends_with("_deg")).count();
+                        if func != Func::Sqrt && n_deg > 0 && n_deg < vars.len() {
+                            self.pos = open;
+                            return Err(self.error(&format!(
+                                "{name}() mixes `_deg` and other variables; its argument is in \
+                                 degrees only when every variable in it ends in `_deg`"
+                            )));
+                        }
+                        let deg = func != Func::Sqrt && n_deg > 0;
+                        Ok(Expr::Call(func, Box::new(arg), deg))
+                    }
+                    (Some(_), _) => {
+                        Err(self.error(&format!("expected '(' after the function {name}")))
+                    }
+                    (None, Some('(')) => Err(self.error(&format!(
+                        "{name:?} is not a function (known: sqrt, cos, sin); use '*' to multiply"
+                    ))),
+                    (None, _) => Ok(Expr::Var(name)),
+                }
+            }
+            Some(c) => Err(self.error(&format!(
+                "expected a variable, number, function or '(', found {c:?}"
+            ))),
+        }
+    }
+}
+
+/// One instruction of the compiled stack program.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Op {
+    Const(f64),
+    Load(usize),
+    Neg,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    PowI(i32),
+    PowF(f64),
+    Sqrt,
+    Cos,
+    Sin,
+    CosDeg,
+    SinDeg,
+}
+
+/// Largest stack depth a compiled term may need (checked at compile time).
+const MAX_STACK: usize = 128;
+
+/// A term compiled against a list of variable names: evaluation reads `vars[index]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompiledTerm {
+    ops: Vec<Op>,
+}
+
+impl CompiledTerm {
+    fn emit(expr: &Expr, names: &[&str], term: &str, ops: &mut Vec<Op>) -> Result<()> {
+        match expr {
+            Expr::Num(v) => ops.push(Op::Const(*v)),
+            Expr::Var(n) => {
+                let i =
+                    names
+                        .iter()
+                        .position(|k| k == n)
+                        .ok_or_else(|| Error::UnknownVariable {
+                            term: term.to_string(),
+                            name: n.clone(),
+                            known: names.join(", "),
+                        })?;
+                ops.push(Op::Load(i));
+            }
+            Expr::Neg(a) => {
+                Self::emit(a, names, term, ops)?;
+                ops.push(Op::Neg);
+            }
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                Self::emit(a, names, term, ops)?;
+                Self::emit(b, names, term, ops)?;
+                ops.push(match expr {
+                    Expr::Add(..) => Op::Add,
+                    Expr::Sub(..) => Op::Sub,
+                    Expr::Mul(..) => Op::Mul,
+                    _ => Op::Div,
+                });
+            }
+            Expr::Pow(a, e) => {
+                Self::emit(a, names, term, ops)?;
+                if e.fract() == 0.0 && e.abs() <= 64.0 {
+                    ops.push(Op::PowI(*e as i32));
+                } else {
+                    ops.push(Op::PowF(*e));
+                }
+            }
+            Expr::Call(f, a, deg) => {
+                Self::emit(a, names, term, ops)?;
+                ops.push(match (f, deg) {
+                    (Func::Sqrt, _) => Op::Sqrt,
+                    (Func::Cos, false) => Op::Cos,
+                    (Func::Cos, true) => Op::CosDeg,
+                    (Func::Sin, false) => Op::Sin,
+                    (Func::Sin, true) => Op::SinDeg,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Compiles `term` against `names` (the order of the values passed to [`Self::eval`]).
+    pub fn compile(term: &Term, names: &[&str]) -> Result<CompiledTerm> {
+        let mut ops = Vec::new();
+        Self::emit(&term.expr, names, &term.text, &mut ops)?;
+        let mut depth = 0usize;
+        let mut max_depth = 0usize;
+        for op in &ops {
+            match op {
+                Op::Const(_) | Op::Load(_) => depth += 1,
+                Op::Add | Op::Sub | Op::Mul | Op::Div => depth -= 1,
+                _ => {}
+            }
+            max_depth = max_depth.max(depth);
+        }
+        if max_depth > MAX_STACK {
+            return Err(Error::invalid(
+                format!("term {:?}", term.text),
+                format!("nesting depth {max_depth}"),
+                format!("at most {MAX_STACK} pending operands"),
+            ));
+        }
+        Ok(CompiledTerm { ops })
+    }
+
+    /// Evaluates the term at one point. `vars` must hold at least as many values as the name list
+    /// it was compiled with (a shorter slice reads 0 for the missing ones, never panics).
+    #[inline]
+    pub fn eval(&self, vars: &[f64]) -> f64 {
+        let mut stack = [0.0f64; MAX_STACK];
+        let mut sp = 0usize;
+        for op in &self.ops {
+            match *op {
+                Op::Const(v) => {
+                    stack[sp] = v;
+                    sp += 1;
+                }
+                Op::Load(i) => {
+                    stack[sp] = vars.get(i).copied().unwrap_or(0.0);
+                    sp += 1;
+                }
+                Op::Neg => stack[sp - 1] = -stack[sp - 1],
+                Op::Add | Op::Sub | Op::Mul | Op::Div => {
+                    let b = stack[sp - 1];
+                    let a = stack[sp - 2];
+                    sp -= 1;
+                    stack[sp - 1] = match *op {
+                        Op::Add => a + b,
+                        Op::Sub => a - b,
+                        Op::Mul => a * b,
+                        _ => a / b,
+                    };
+                }
+                Op::PowI(e) => stack[sp - 1] = stack[sp - 1].powi(e),
+                Op::PowF(e) => stack[sp - 1] = stack[sp - 1].powf(e),
+                Op::Sqrt => stack[sp - 1] = stack[sp - 1].sqrt(),
+                Op::Cos => stack[sp - 1] = stack[sp - 1].cos(),
+                Op::Sin => stack[sp - 1] = stack[sp - 1].sin(),
+                Op::CosDeg => stack[sp - 1] = stack[sp - 1].to_radians().cos(),
+                Op::SinDeg => stack[sp - 1] = stack[sp - 1].to_radians().sin(),
+            }
+        }
+        stack[0]
+    }
+}
+
+/// A list of terms, parsed once, compiled against a fixed list of variable names.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermList {
+    terms: Vec<Term>,
+    names: Vec<String>,
+    compiled: Vec<CompiledTerm>,
+}
+
+impl TermList {
+    /// Parses a comma-separated list (`"1, mach, alpha_deg*mach"`) without binding variables:
+    /// the variables are those the terms use, in order of first appearance.
+    pub fn parse(text: &str) -> Result<TermList> {
+        let terms = Self::parse_terms(text)?;
+        let mut names: Vec<String> = Vec::new();
+        for t in &terms {
+            for v in t.variables() {
+                if !names.contains(&v) {
+                    names.push(v);
+                }
+            }
+        }
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        Self::from_terms(terms, &refs)
+    }
+
+    /// Parses a comma-separated list into terms.
+    pub fn parse_terms(text: &str) -> Result<Vec<Term>> {
+        if text.trim().is_empty() {
+            return Err(Error::invalid(
+                "terms",
+                format!("{text:?}"),
+                "at least one term",
+            ));
+        }
+        text.split(',')
+            .enumerate()
+            .map(|(i, t)| Term::parse_indexed(t, i + 1))
+            .collect()
+    }
+
+    /// Parses each string as one term and compiles them against `names`.
+    pub fn from_strings<S: AsRef<str>>(terms: &[S], names: &[&str]) -> Result<TermList> {
+        if terms.is_empty() {
+            return Err(Error::invalid("terms", "[]", "at least one term"));
+        }
+        let terms = terms
+            .iter()
+            .enumerate()
+            .map(|(i, t)| Term::parse_indexed(t.as_ref(), i + 1))
+            .collect::<Result<Vec<_>>>()?;
+        Self::from_terms(terms, names)
+    }
+
+    /// Compiles parsed terms against `names`.
+    pub fn from_terms(terms: Vec<Term>, names: &[&str]) -> Result<TermList> {
+        let compiled = terms
+            .iter()
+            .map(|t| CompiledTerm::compile(t, names))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(TermList {
+            terms,
+            names: names.iter().map(|s| s.to_string()).collect(),
+            compiled,
+        })
+    }
+
+    /// Parses `text` and compiles it against `names`.
+    pub fn parse_with(text: &str, names: &[&str]) -> Result<TermList> {
+        Self::from_terms(Self::parse_terms(text)?, names)
+    }
+
+    /// Number of terms.
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    /// True when there are no terms (never, for a list built by the constructors).
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// The parsed terms.
+    pub fn terms(&self) -> &[Term] {
+        &self.terms
+    }
+
+    /// The term texts as given.
+    pub fn texts(&self) -> Vec<String> {
+        self.terms.iter().map(|t| t.text.clone()).collect()
+    }
+
+    /// The variable names the list was compiled against, in evaluation order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Evaluates every term at one point (`vars` in the order of [`Self::names`]) into `out`.
+    #[inline]
+    pub fn eval_into(&self, vars: &[f64], out: &mut [f64]) {
+        for (o, c) in out.iter_mut().zip(&self.compiled) {
+            *o = c.eval(vars);
+        }
+    }
+
+    /// `Σ values[k] · term_k(vars)`, summed in term order.
+    #[inline]
+    pub fn dot(&self, values: &[f64], vars: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for (v, c) in values.iter().zip(&self.compiled) {
+            s += v * c.eval(vars);
+        }
+        s
+    }
+
+    /// The design matrix, row-major (`rows × len()`), from columns given in the order of
+    /// [`Self::names`]. Errors when columns differ in length or a term is not finite on a row.
+    pub fn design_row_major(&self, columns: &[&[f64]]) -> Result<(usize, Vec<f64>)> {
+        if columns.len() != self.names.len() {
+            return Err(Error::invalid(
+                "columns",
+                columns.len(),
+                format!("one column per variable ({})", self.names.join(", ")),
+            ));
+        }
+        let rows = columns.first().map_or(0, |c| c.len());
+        for (c, n) in columns.iter().zip(&self.names) {
+            if c.len() != rows {
+                return Err(Error::invalid(
+                    format!("column {n:?} length"),
+                    c.len(),
+                    format!("the same length as the others ({rows})"),
+                ));
+            }
+        }
+        let k = self.len();
+        let mut out = vec![0.0; rows * k];
+        let mut vars = vec![0.0; self.names.len()];
+        for r in 0..rows {
+            for (v, c) in vars.iter_mut().zip(columns) {
+                *v = c[r];
+            }
+            let row = &mut out[r * k..(r + 1) * k];
+            self.eval_into(&vars, row);
+            if let Some(j) = row.iter().position(|x| !x.is_finite()) {
+                return Err(Error::invalid(
+                    format!("term {:?} on row {}", self.terms[j].text, r + 1),
+                    row[j],
+                    "a finite value (check the column values and the term's domain)",
+                ));
+            }
+        }
+        Ok((rows, out))
+    }
+}
+
+impl fmt::Display for TermList {
+    /// The canonical text of the list (`", "`-separated canonical terms).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, t) in self.terms.iter().enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{}", t.expr)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use proptest::prelude::*;
+
+    fn eval1(text: &str, names: &[&str], vars: &[f64]) -> f64 {
+        let l = TermList::parse_with(text, names).unwrap();
+        let mut out = vec![0.0; l.len()];
+        l.eval_into(vars, &mut out);
+        out[0]
+    }
+
+    #[test]
+    fn evaluates_the_grammar() {
+        let n = ["mach", "alpha_deg", "beta_deg", "de1_deg", "de2_deg"];
+        let v = [6.0, 4.0, 3.0, 5.0, -2.0];
+        // Exact arithmetic: tolerance 1 ulp-level (1e-15 relative).
+        assert_eq!(eval1("1", &n, &v), 1.0);
+        assert_eq!(eval1("alpha_deg*mach", &n, &v), 24.0);
+        assert_eq!(eval1("mach^2", &n, &v), 36.0);
+        assert_eq!(eval1("(de1_deg+de2_deg)", &n, &v), 3.0);
+        assert_eq!(eval1("(de1_deg^2-de2_deg^2)", &n, &v), 21.0);
+        assert_eq!(eval1("-mach*2", &n, &v), -12.0);
+        assert_eq!(eval1("mach/2 - 1", &n, &v), 2.0);
+        assert_eq!(eval1("mach^-1", &n, &v), 1.0 / 6.0);
+        assert_eq!(eval1("2e-1*mach", &n, &v), 0.2 * 6.0);
+        // Degrees for `_deg` arguments; the reference is the same closed form.
+        assert_relative_eq!(
+            eval1("cos(beta_deg)", &n, &v),
+            3.0f64.to_radians().cos(),
+            max_relative = 1e-15
+        );
+        assert_relative_eq!(
+            eval1("sin(mach)", &n, &v),
+            6.0f64.sin(),
+            max_relative = 1e-15
+        );
+        assert_relative_eq!(
+            eval1("sqrt(mach*cos(beta_deg))", &n, &v),
+            (6.0 * 3.0f64.to_radians().cos()).sqrt(),
+            max_relative = 1e-15
+        );
+        assert_relative_eq!(
+            eval1("mach^0.5", &n, &v),
+            6.0f64.sqrt(),
+            max_relative = 1e-15
+        );
+    }
+
+    #[test]
+    fn round_trips_through_display() {
+        for text in [
+            "1, mach, alpha_deg, alpha_deg*mach, mach^2",
+            "(de1_deg+de2_deg), (de1_deg^2-de2_deg^2), -mach*(a-b)",
+            "phi*(mach*cos(beta_deg))^2, sqrt(mach*cos(beta_deg)), a-(b-c), a/(b*c), -(a+b)",
+            "2^-1, x^2^3, -3.5e-7*x, (x)^0.25, sin(a_deg-b_deg)",
+        ] {
+            let a = TermList::parse(text).unwrap();
+            let printed = a.to_string();
+            let b = TermList::parse(&printed).unwrap();
+            let ea: Vec<&Expr> = a.terms().iter().map(|t| &t.expr).collect();
+            let eb: Vec<&Expr> = b.terms().iter().map(|t| &t.expr).collect();
+            assert_eq!(ea, eb, "{text} -> {printed}");
+        }
+    }
+
+    #[test]
+    fn errors_name_term_and_position() {
+        let e = TermList::parse("1, mach*, alpha_deg").unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("term 2") && msg.contains("\"mach*\""), "{msg}");
+        assert!(
+            matches!(
+                e,
+                Error::Parse {
+                    index: 2,
+                    position: 6,
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+
+        let e = TermList::parse("mach, (alpha_deg+1").unwrap_err();
+        assert!(matches!(e, Error::Parse { index: 2, .. }), "{e:?}");
+        assert!(e.to_string().contains("expected ')'"));
+
+        let e = TermList::parse("log(mach)").unwrap_err();
+        assert!(e.to_string().contains("not a function"), "{e}");
+        let e = TermList::parse("mach,,alpha_deg").unwrap_err();
+        assert!(e.to_string().contains("empty term"), "{e}");
+        let e = TermList::parse("cos(mach*alpha_deg)").unwrap_err();
+        assert!(e.to_string().contains("mixes"), "{e}");
+        let e = TermList::parse("mach^x").unwrap_err();
+        assert!(e.to_string().contains("after '^'"), "{e}");
+        let e = TermList::parse("mach $").unwrap_err();
+        assert!(matches!(e, Error::Parse { position: 6, .. }), "{e:?}");
+
+        let e = TermList::parse_with("mach*speed", &["mach"]).unwrap_err();
+        assert!(
+            matches!(&e, Error::UnknownVariable { name, .. } if name == "speed"),
+            "{e:?}"
+        );
+        assert!(TermList::parse("").is_err());
+    }
+
+    #[test]
+    fn design_rejects_non_finite() {
+        let l = TermList::parse_with("1, sqrt(x)", &["x"]).unwrap();
+        let x = [1.0, 4.0, -1.0];
+        let e = l.design_row_major(&[&x]).unwrap_err();
+        assert!(e.to_string().contains("row 3"), "{e}");
+        let (rows, d) = l.design_row_major(&[&x[..2]]).unwrap();
+        assert_eq!(rows, 2);
+        assert_eq!(d, vec![1.0, 1.0, 1.0, 2.0]);
+    }
+
+    proptest! {
+        #[test]
+        fn never_panics(s in "\\PC{0,40}") {
+            if let Ok(l) = TermList::parse(&s) {
+                let vars = vec![1.5; l.names().len()];
+                let mut out = vec![0.0; l.len()];
+                l.eval_into(&vars, &mut out);
+                // Printing and re-parsing a parsed list gives the same expressions.
+                let again = TermList::parse(&l.to_string()).unwrap();
+                prop_assert_eq!(again.len(), l.len());
+            }
+        }
+
+        #[test]
+        fn never_panics_on_term_alphabet(s in "[a-z_0-9()+*/^, .eE-]{0,40}") {
+            if let Ok(l) = TermList::parse(&s) {
+                let vars = vec![0.5; l.names().len()];
+                let mut out = vec![0.0; l.len()];
+                l.eval_into(&vars, &mut out);
+                let again = TermList::parse(&l.to_string()).unwrap();
+                let ea: Vec<&Expr> = l.terms().iter().map(|t| &t.expr).collect();
+                let eb: Vec<&Expr> = again.terms().iter().map(|t| &t.expr).collect();
+                prop_assert_eq!(ea, eb);
+            }
+        }
+    }
+}
