@@ -4,7 +4,7 @@
 /// data needed for a message that names the field, the value and what is allowed.
 ///
 /// Physics outcomes are not errors: a fit whose design is rank-deficient returns a solution with
-/// a warning, a constrained fit the solver cannot finish returns a [`crate::FitStatus`].
+/// a warning, a constrained fit the solver cannot finish returns a status value.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {

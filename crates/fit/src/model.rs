@@ -1,7 +1,7 @@
 //! The `ahv-model/1` model file (INTERFACE.md, "Model files"): vehicle data, the twelve
 //! coefficient models of Eqs. 2–13 as term lists with values, and the validity ranges.
 //!
-//! Each coefficient is `Σ values[k] · term_k(vars)` over the variables [`VARIABLES`]
+//! Each coefficient is `Σ values\[k\] · term_k(vars)` over the variables [`VARIABLES`]
 //! (angles in degrees, altitude in km, `phi` = δT); the totals follow Eqs. 14–17:
 //! `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
 //! Terms are compiled once when the model is built or loaded; [`Model::eval`] does no string work.
@@ -46,21 +46,21 @@ pub const COEFFICIENTS: [&str; 12] = [
 /// Vehicle data carried by a model file (SI; the paper's Table 2 for the paper model).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct VehicleData {
-    /// Reference area S [m²].
+    /// Reference area S \[m²\].
     pub s_m2: f64,
-    /// Mean aerodynamic chord c_A [m] (pitching-moment reference length).
+    /// Mean aerodynamic chord c_A \[m\] (pitching-moment reference length).
     pub c_m: f64,
-    /// Reference span b_A [m] (rolling- and yawing-moment reference length).
+    /// Reference span b_A \[m\] (rolling- and yawing-moment reference length).
     pub b_m: f64,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass_kg: f64,
-    /// Roll moment of inertia I_x [kg·m²].
+    /// Roll moment of inertia I_x \[kg·m²\].
     pub ix_kg_m2: f64,
-    /// Pitch moment of inertia I_y [kg·m²].
+    /// Pitch moment of inertia I_y \[kg·m²\].
     pub iy_kg_m2: f64,
-    /// Yaw moment of inertia I_z [kg·m²].
+    /// Yaw moment of inertia I_z \[kg·m²\].
     pub iz_kg_m2: f64,
-    /// Product of inertia I_xz [kg·m²] (positive as printed; the inertia tensor's xz entry is −I_xz).
+    /// Product of inertia I_xz \[kg·m²\] (positive as printed; the inertia tensor's xz entry is −I_xz).
     pub ixz_kg_m2: f64,
     /// Any further vehicle data (numbers with the unit in the key), kept in key order.
     #[serde(flatten)]
@@ -109,7 +109,7 @@ impl VehicleData {
     }
 }
 
-/// A closed interval `[min, max]`.
+/// A closed interval `\[min, max\]`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Interval {
     /// Lower end.
@@ -119,7 +119,7 @@ pub struct Interval {
 }
 
 impl Interval {
-    /// `[min, max]`.
+    /// `\[min, max\]`.
     pub fn new(min: f64, max: f64) -> Interval {
         Interval { min, max }
     }
@@ -136,22 +136,22 @@ pub struct Validity {
     /// Mach number.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mach: Option<Interval>,
-    /// Angle of attack [deg].
+    /// Angle of attack \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alpha_deg: Option<Interval>,
-    /// Sideslip [deg].
+    /// Sideslip \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub beta_deg: Option<Interval>,
-    /// Left elevon [deg].
+    /// Left elevon \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub de1_deg: Option<Interval>,
-    /// Right elevon [deg].
+    /// Right elevon \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub de2_deg: Option<Interval>,
-    /// Rudder [deg].
+    /// Rudder \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dr_deg: Option<Interval>,
-    /// Altitude [km].
+    /// Altitude \[km\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitude_km: Option<Interval>,
     /// Fuel equivalence ratio δT.
@@ -220,7 +220,7 @@ impl Validity {
     }
 }
 
-/// One coefficient model: `Σ values[k] · terms[k]`.
+/// One coefficient model: `Σ values\[k\] · terms\[k\]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CoefficientModel {
     /// Terms in the `--terms` syntax over [`VARIABLES`].
@@ -235,7 +235,7 @@ pub struct CoefficientModel {
     /// Coefficient of determination R² on the fit data.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub r2: Option<f64>,
-    /// k-fold cross-validated RE [%].
+    /// k-fold cross-validated RE \[%\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cv_re_percent: Option<f64>,
     /// 2-norm condition number of the design matrix.
@@ -287,7 +287,7 @@ pub struct Coefficients {
     pub c_drag_e: CoefficientModel,
     /// C_me, Eq. 12.
     pub c_pitch_e: CoefficientModel,
-    /// Fuel mass flow [kg/s], Eq. 13 times δT.
+    /// Fuel mass flow \[kg/s\], Eq. 13 times δT.
     pub fuel_flow: CoefficientModel,
 }
 
@@ -343,17 +343,17 @@ impl Coefficients {
 pub struct ModelInputs {
     /// Free-stream Mach number.
     pub mach: f64,
-    /// Angle of attack [deg].
+    /// Angle of attack \[deg\].
     pub alpha_deg: f64,
-    /// Sideslip [deg].
+    /// Sideslip \[deg\].
     pub beta_deg: f64,
-    /// Left (port) elevon, trailing edge down positive [deg].
+    /// Left (port) elevon, trailing edge down positive \[deg\].
     pub de1_deg: f64,
-    /// Right (starboard) elevon [deg].
+    /// Right (starboard) elevon \[deg\].
     pub de2_deg: f64,
-    /// Rudder, trailing edge to port positive [deg].
+    /// Rudder, trailing edge to port positive \[deg\].
     pub dr_deg: f64,
-    /// Geometric altitude [km] (used by Eq. 13 only in the paper model).
+    /// Geometric altitude \[km\] (used by Eq. 13 only in the paper model).
     pub altitude_km: f64,
     /// Fuel equivalence ratio δT.
     pub phi: f64,
@@ -400,7 +400,7 @@ pub struct ModelOutputs {
     pub c_drag_e: f64,
     /// C_me (Eq. 12).
     pub c_pitch_e: f64,
-    /// Fuel mass flow [kg/s] (Eq. 13 times δT).
+    /// Fuel mass flow \[kg/s\] (Eq. 13 times δT).
     pub fuel_flow: f64,
     /// C_L = C_La + C_Le (Eq. 14).
     pub c_lift: f64,

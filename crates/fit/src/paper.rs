@@ -63,7 +63,7 @@ pub struct Readings {
     pub c_de_alpha_phi: f64,
     /// `mdot_c0`: the Eq. 13 constant (default 2.4805; 0.24805 as printed gives ṁ_f < 0).
     pub mdot_c0: f64,
-    /// `ixz`: I_xz [kg·m²] (default 43; 430 as printed is non-physical and gets a warning).
+    /// `ixz`: I_xz \[kg·m²\] (default 43; 430 as printed is non-physical and gets a warning).
     pub ixz_kg_m2: f64,
     /// `c_le`: `sqrt_dt` (default), `ocr`, `sqrt`.
     pub c_le: CLeReading,
@@ -309,7 +309,7 @@ impl Readings {
     }
 }
 
-/// The paper's Table 5 RE values [%], in [`crate::model::COEFFICIENTS`] order.
+/// The paper's Table 5 RE values \[%\], in [`crate::model::COEFFICIENTS`] order.
 pub const TABLE5_RE_PERCENT: [f64; 12] = [
     4.91, 5.45, 4.05, 9.10, 7.31, 8.59, 1.54, 1.59, 1.60, 2.56, 1.59, 5.81,
 ];
