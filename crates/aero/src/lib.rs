@@ -21,6 +21,8 @@ pub mod error;
 pub mod kernel;
 pub mod sweep;
 
+pub use nalgebra;
+
 pub use coefficients::{Coefficients, Condition};
 pub use error::{Error, Result};
 pub use kernel::{BodySums, PanelInput, PanelSet, RefGeometry};

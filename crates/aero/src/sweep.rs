@@ -21,6 +21,7 @@ use crate::error::{Error, Result};
 use crate::kernel::{
     BodySums, GroupSums, PanelInput, PanelSet, RefGeometry, velocity_direction_geometry,
 };
+use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Which deflection the panels of a component depend on.
@@ -157,10 +158,13 @@ impl PressureLaws for PlainNewtonian {
     }
 }
 
-/// The result of one flight condition.
-#[derive(Clone, Debug, PartialEq)]
+/// The result of one flight condition. Serializes (serde) as the CLI's JSON object: the
+/// whole-vehicle coefficients at the top level (`c_lift`, ..., `c_z`), `components` (name →
+/// coefficients) and `fallback_panels`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct AeroPoint {
     /// The whole (aerodynamic-system) vehicle.
+    #[serde(flatten)]
     pub total: Coefficients,
     /// Per component, by name.
     pub components: BTreeMap<String, Coefficients>,
@@ -464,6 +468,17 @@ pub fn sweep_with<S: MeshSource + ?Sized, L: PressureLaws>(
     laws: &L,
     axes: &SweepAxes,
 ) -> Result<Vec<SweepRow>> {
+    sweep_with_progress(source, laws, axes, &|_| {})
+}
+
+/// As [`sweep_with`], calling `progress(n)` (from any worker thread) each time `n` more rows
+/// are done, e.g. to advance a progress bar.
+pub fn sweep_with_progress<S: MeshSource + ?Sized, L: PressureLaws>(
+    source: &S,
+    laws: &L,
+    axes: &SweepAxes,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<SweepRow>> {
     axes.validate()?;
     let prep = prepare(source, laws, axes)?;
     let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m));
@@ -486,6 +501,7 @@ pub fn sweep_with<S: MeshSource + ?Sized, L: PressureLaws>(
             axes.beta_rad[k],
             &mut out,
         );
+        progress(out.len());
         out
     });
     let mut rows = Vec::with_capacity(axes.rows());
