@@ -107,8 +107,8 @@ pub trait PressureLaws: Sync {
     type AtMach: Sync + Send;
     /// The resolved method choice of one component (windward and leeward laws).
     type Choice: Copy + Sync + Send;
-    /// The constants at `mach`.
-    fn at_mach(&self, mach: f64) -> Self::AtMach;
+    /// The constants at `mach` (an `Err` for a Mach number the laws cannot handle).
+    fn at_mach(&self, mach: f64) -> Result<Self::AtMach>;
     /// The choice for a component named `name` of kind `kind`.
     fn choice(&self, name: &str, kind: PartKind) -> Self::Choice;
     /// Integrates group `g` of `set` at velocity direction `v` with `choice`.
@@ -135,7 +135,9 @@ pub struct ConstantCp {
 impl PressureLaws for ConstantCp {
     type AtMach = ();
     type Choice = ();
-    fn at_mach(&self, _mach: f64) {}
+    fn at_mach(&self, _mach: f64) -> Result<()> {
+        Ok(())
+    }
     fn choice(&self, _name: &str, _kind: PartKind) {}
     fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
         let (w, l) = (self.windward, self.leeward);
@@ -151,7 +153,9 @@ pub struct PlainNewtonian;
 impl PressureLaws for PlainNewtonian {
     type AtMach = ();
     type Choice = ();
-    fn at_mach(&self, _mach: f64) {}
+    fn at_mach(&self, _mach: f64) -> Result<()> {
+        Ok(())
+    }
     fn choice(&self, _name: &str, _kind: PartKind) {}
     fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
         set.integrate_group(g, v, |s| (2.0 * s * s, false), |_| (0.0, false))
@@ -234,7 +238,7 @@ impl<L: PressureLaws> PreparedState<L> {
     /// The full point result at one condition (validated).
     pub fn evaluate(&self, laws: &L, condition: &Condition) -> Result<AeroPoint> {
         condition.validate()?;
-        let k = laws.at_mach(condition.mach);
+        let k = laws.at_mach(condition.mach)?;
         let (a, b) = (condition.alpha_rad, condition.beta_rad);
         let mut total = BodySums::default();
         let mut fallback_panels = 0;
@@ -543,7 +547,9 @@ pub fn sweep_with_progress<S: MeshSource + ?Sized, L: PressureLaws>(
 ) -> Result<Vec<SweepRow>> {
     axes.validate()?;
     let prep = prepare(source, laws, axes)?;
-    let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m));
+    let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m))
+        .into_iter()
+        .collect::<Result<_>>()?;
     let triples: Vec<(usize, usize, usize)> = (0..axes.mach.len())
         .flat_map(|i| {
             (0..axes.alpha_rad.len())
