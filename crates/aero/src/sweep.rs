@@ -21,6 +21,7 @@ use crate::error::{Error, Result};
 use crate::kernel::{
     BodySums, GroupSums, PanelInput, PanelSet, RefGeometry, velocity_direction_geometry,
 };
+use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Which deflection the panels of a component depend on.
@@ -106,8 +107,8 @@ pub trait PressureLaws: Sync {
     type AtMach: Sync + Send;
     /// The resolved method choice of one component (windward and leeward laws).
     type Choice: Copy + Sync + Send;
-    /// The constants at `mach`.
-    fn at_mach(&self, mach: f64) -> Self::AtMach;
+    /// The constants at `mach` (an `Err` for a Mach number the laws cannot handle).
+    fn at_mach(&self, mach: f64) -> Result<Self::AtMach>;
     /// The choice for a component named `name` of kind `kind`.
     fn choice(&self, name: &str, kind: PartKind) -> Self::Choice;
     /// Integrates group `g` of `set` at velocity direction `v` with `choice`.
@@ -134,7 +135,9 @@ pub struct ConstantCp {
 impl PressureLaws for ConstantCp {
     type AtMach = ();
     type Choice = ();
-    fn at_mach(&self, _mach: f64) {}
+    fn at_mach(&self, _mach: f64) -> Result<()> {
+        Ok(())
+    }
     fn choice(&self, _name: &str, _kind: PartKind) {}
     fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
         let (w, l) = (self.windward, self.leeward);
@@ -150,22 +153,114 @@ pub struct PlainNewtonian;
 impl PressureLaws for PlainNewtonian {
     type AtMach = ();
     type Choice = ();
-    fn at_mach(&self, _mach: f64) {}
+    fn at_mach(&self, _mach: f64) -> Result<()> {
+        Ok(())
+    }
     fn choice(&self, _name: &str, _kind: PartKind) {}
     fn integrate(&self, _k: &(), _c: (), set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
         set.integrate_group(g, v, |s| (2.0 * s * s, false), |_| (0.0, false))
     }
 }
 
-/// The result of one flight condition.
-#[derive(Clone, Debug, PartialEq)]
+/// The result of one flight condition. Serializes (serde) as the CLI's JSON object: the
+/// whole-vehicle coefficients at the top level (`c_lift`, ..., `c_z`), `components` (name →
+/// coefficients) and `fallback_panels`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct AeroPoint {
     /// The whole (aerodynamic-system) vehicle.
+    #[serde(flatten)]
     pub total: Coefficients,
     /// Per component, by name.
     pub components: BTreeMap<String, Coefficients>,
     /// Panels whose method fell back (detached shock, expansion past ν_max, ...).
     pub fallback_panels: usize,
+}
+
+/// One deflection state prepared for repeated evaluation: every component's panels in one
+/// [`PanelSet`] (one group per component, in component order) with its resolved methods.
+/// [`point_with`] is `prepare` + [`evaluate`](Self::evaluate); benches and batch callers keep
+/// the prepared state and evaluate many flight conditions.
+pub struct PreparedState<L: PressureLaws> {
+    set: PanelSet,
+    names: Vec<String>,
+    choices: Vec<L::Choice>,
+}
+
+impl<L: PressureLaws> PreparedState<L> {
+    /// The geometry pass at `deflections`.
+    pub fn new<S: MeshSource + ?Sized>(
+        source: &S,
+        laws: &L,
+        deflections: &DeflectionsRad,
+    ) -> Result<Self> {
+        deflections.validate()?;
+        let reference = source.reference();
+        let comps = source.components(deflections)?;
+        let mut set = PanelSet::new();
+        let mut choices = Vec::with_capacity(comps.len());
+        let mut names = Vec::with_capacity(comps.len());
+        for (c, comp) in comps.iter().enumerate() {
+            set.push_group(c, comp.panels.iter().copied(), &reference)?;
+            choices.push(laws.choice(&comp.name, comp.kind));
+            names.push(comp.name.clone());
+        }
+        Ok(PreparedState {
+            set,
+            names,
+            choices,
+        })
+    }
+
+    /// Number of panels integrated per condition.
+    pub fn panel_count(&self) -> usize {
+        self.set.len()
+    }
+
+    /// Per-component sums at one condition (constants `k` from [`PressureLaws::at_mach`] at
+    /// `condition.mach`; the condition is not validated here).
+    pub fn component_sums(&self, laws: &L, k: &L::AtMach, condition: &Condition) -> Vec<GroupSums> {
+        let v = velocity_direction_geometry(condition.alpha_rad, condition.beta_rad);
+        (0..self.names.len())
+            .map(|g| laws.integrate(k, self.choices[g], &self.set, g, v))
+            .collect()
+    }
+
+    /// The whole-vehicle body-axis sums and fallback count at one condition.
+    pub fn total_sums(&self, laws: &L, k: &L::AtMach, condition: &Condition) -> GroupSums {
+        let mut total = GroupSums::default();
+        for r in self.component_sums(laws, k, condition) {
+            total.sums.add(&r.sums);
+            total.fallback_panels += r.fallback_panels;
+        }
+        total
+    }
+
+    /// The full point result at one condition (validated).
+    pub fn evaluate(&self, laws: &L, condition: &Condition) -> Result<AeroPoint> {
+        condition.validate()?;
+        let k = laws.at_mach(condition.mach)?;
+        let (a, b) = (condition.alpha_rad, condition.beta_rad);
+        let mut total = BodySums::default();
+        let mut fallback_panels = 0;
+        let mut components = BTreeMap::new();
+        for (g, r) in self
+            .component_sums(laws, &k, condition)
+            .into_iter()
+            .enumerate()
+        {
+            total.add(&r.sums);
+            fallback_panels += r.fallback_panels;
+            components.insert(
+                self.names[g].clone(),
+                Coefficients::from_body(&r.sums, a, b),
+            );
+        }
+        Ok(AeroPoint {
+            total: Coefficients::from_body(&total, a, b),
+            components,
+            fallback_panels,
+        })
+    }
 }
 
 /// Evaluates one flight condition directly (no superposition): builds the components at
@@ -177,32 +272,7 @@ pub fn point_with<S: MeshSource + ?Sized, L: PressureLaws>(
     deflections: &DeflectionsRad,
 ) -> Result<AeroPoint> {
     condition.validate()?;
-    deflections.validate()?;
-    let reference = source.reference();
-    let comps = source.components(deflections)?;
-    let mut set = PanelSet::new();
-    let mut choices = Vec::with_capacity(comps.len());
-    for (c, comp) in comps.iter().enumerate() {
-        set.push_group(c, comp.panels.iter().copied(), &reference)?;
-        choices.push(laws.choice(&comp.name, comp.kind));
-    }
-    let k = laws.at_mach(condition.mach);
-    let v = velocity_direction_geometry(condition.alpha_rad, condition.beta_rad);
-    let (a, b) = (condition.alpha_rad, condition.beta_rad);
-    let mut total = BodySums::default();
-    let mut fallback_panels = 0;
-    let mut components = BTreeMap::new();
-    for (g, comp) in comps.iter().enumerate() {
-        let r = laws.integrate(&k, choices[g], &set, g, v);
-        total.add(&r.sums);
-        fallback_panels += r.fallback_panels;
-        components.insert(comp.name.clone(), Coefficients::from_body(&r.sums, a, b));
-    }
-    Ok(AeroPoint {
-        total: Coefficients::from_body(&total, a, b),
-        components,
-        fallback_panels,
-    })
+    PreparedState::new(source, laws, deflections)?.evaluate(laws, condition)
 }
 
 /// The axes of a tensor-grid sweep (SI, radians). Row order: nested as listed, Mach outermost,
@@ -464,9 +534,22 @@ pub fn sweep_with<S: MeshSource + ?Sized, L: PressureLaws>(
     laws: &L,
     axes: &SweepAxes,
 ) -> Result<Vec<SweepRow>> {
+    sweep_with_progress(source, laws, axes, &|_| {})
+}
+
+/// As [`sweep_with`], calling `progress(n)` (from any worker thread) each time `n` more rows
+/// are done, e.g. to advance a progress bar.
+pub fn sweep_with_progress<S: MeshSource + ?Sized, L: PressureLaws>(
+    source: &S,
+    laws: &L,
+    axes: &SweepAxes,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<SweepRow>> {
     axes.validate()?;
     let prep = prepare(source, laws, axes)?;
-    let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m));
+    let per_mach: Vec<L::AtMach> = map_ordered(&axes.mach, |&m| laws.at_mach(m))
+        .into_iter()
+        .collect::<Result<_>>()?;
     let triples: Vec<(usize, usize, usize)> = (0..axes.mach.len())
         .flat_map(|i| {
             (0..axes.alpha_rad.len())
@@ -486,6 +569,7 @@ pub fn sweep_with<S: MeshSource + ?Sized, L: PressureLaws>(
             axes.beta_rad[k],
             &mut out,
         );
+        progress(out.len());
         out
     });
     let mut rows = Vec::with_capacity(axes.rows());
