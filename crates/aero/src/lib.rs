@@ -5,3 +5,5 @@
 //! parallel sweeps over Mach, α, β, δe1, δe2, δr.
 //!
 //! This crate is being built (issue 3): nothing here pretends to work yet.
+
+pub mod methods;
