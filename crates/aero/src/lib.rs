@@ -19,6 +19,7 @@ pub mod cases;
 pub mod coefficients;
 pub mod error;
 pub mod kernel;
+pub mod methods;
 pub mod sweep;
 
 pub use nalgebra;
