@@ -9,15 +9,15 @@ use ahv_gas::rayleigh::{RayleighStatus, heat_addition, tt_over_tt_star};
 pub struct ShapiroInput {
     /// Entry Mach number (> 1).
     pub mach_in: f64,
-    /// Entry total temperature [K].
+    /// Entry total temperature \[K\].
     pub tt_in_k: f64,
-    /// Entry mass flow [kg/s].
+    /// Entry mass flow \[kg/s\].
     pub mdot_in_kg_s: f64,
-    /// Entry stream-tube area [m²].
+    /// Entry stream-tube area \[m²\].
     pub area_in_m2: f64,
     /// Exit/entry area ratio (linear area law in x).
     pub area_ratio: f64,
-    /// Combustor length [m].
+    /// Combustor length \[m\].
     pub length_m: f64,
     /// Exit/entry total-temperature ratio τ_b.
     pub tau: f64,
@@ -27,11 +27,11 @@ pub struct ShapiroInput {
     pub shape: f64,
     /// Skin-friction coefficient C_f.
     pub cf: f64,
-    /// Channel width [m] (the height is area / width) for the hydraulic diameter.
+    /// Channel width \[m\] (the height is area / width) for the hydraulic diameter.
     pub width_m: f64,
     /// Ratio of specific heats.
     pub gamma: f64,
-    /// Gas constant [J/(kg·K)].
+    /// Gas constant \[J/(kg·K)\].
     pub r_j_kg_k: f64,
     /// Fixed RK4 steps.
     pub steps: usize,
@@ -42,21 +42,21 @@ pub struct ShapiroInput {
 pub struct ShapiroOutput {
     /// Thermal choking (M reached 1 before the exit): the other fields hold the last state.
     pub choked: bool,
-    /// Position reached [m] (the length when not choked).
+    /// Position reached \[m\] (the length when not choked).
     pub x_m: f64,
     /// Mach number there.
     pub mach: f64,
-    /// Total temperature there [K].
+    /// Total temperature there \[K\].
     pub tt_k: f64,
-    /// Mass flow there [kg/s].
+    /// Mass flow there \[kg/s\].
     pub mdot_kg_s: f64,
-    /// Area there [m²].
+    /// Area there \[m²\].
     pub area_m2: f64,
-    /// Static pressure there, from continuity and energy [Pa].
+    /// Static pressure there, from continuity and energy \[Pa\].
     pub p_pa: f64,
-    /// Axial pressure force of the diverging walls ∫p dA [N].
+    /// Axial pressure force of the diverging walls ∫p dA \[N\].
     pub wall_pressure_force_n: f64,
-    /// Skin-friction force ∫τ_w P dx [N] (opposes the flow).
+    /// Skin-friction force ∫τ_w P dx \[N\] (opposes the flow).
     pub friction_force_n: f64,
 }
 

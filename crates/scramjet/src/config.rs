@@ -1,4 +1,4 @@
-//! The `[engine]` section of the vehicle file: fuel, combustion, gas model, capture, combustor
+//! The `\[engine\]` section of the vehicle file: fuel, combustion, gas model, capture, combustor
 //! level, nozzle law and the model's validity range. User units (`_deg`, `_m`, `_j_kg`).
 
 use crate::error::{Error, Problem, Result};
@@ -22,7 +22,7 @@ impl Fuel {
             Fuel::Hydrocarbon => 0.0670,
         }
     }
-    /// Lower heating value [J/kg].
+    /// Lower heating value \[J/kg\].
     pub fn heating_value_j_kg(self) -> f64 {
         match self {
             Fuel::Hydrogen => 119.96e6,
@@ -78,7 +78,7 @@ pub enum NozzleLaw {
     Plume,
 }
 
-/// The `[engine]` configuration (raw, user units). Validate with [`EngineConfig::validate`].
+/// The `\[engine\]` configuration (raw, user units). Validate with [`EngineConfig::validate`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct EngineConfig {
@@ -86,11 +86,11 @@ pub struct EngineConfig {
     pub fuel: Fuel,
     /// Stoichiometric fuel/air ratio; `None` → the fuel's default.
     pub f_st: Option<f64>,
-    /// Lower heating value [J/kg]; `None` → the fuel's default.
+    /// Lower heating value \[J/kg\]; `None` → the fuel's default.
     pub heating_value_j_kg: Option<f64>,
     /// Combustion efficiency η_c (0, 1]; 0.95 as LOGAN (HyperSIM 0.85, SUAVE 0.9).
     pub combustion_efficiency: f64,
-    /// c_p used for the heat release ΔTt = η_c f H/(c_p(1+f)) [J/(kg·K)]; 1004.5 (air, default)
+    /// c_p used for the heat release ΔTt = η_c f H/(c_p(1+f)) \[J/(kg·K)\]; 1004.5 (air, default)
     /// or ≈ 1510 (burner products, closer to equilibrium chemistry, §4.4).
     pub cp_j_kg_k: f64,
     /// Ratio of specific heats of every flow relation (shocks, expansions, Rayleigh, nozzle).
@@ -103,7 +103,7 @@ pub struct EngineConfig {
     pub combustor: CombustorModel,
     /// Combustor exit/entry area ratio A3/A2 (Shapiro only; Rayleigh needs 1).
     pub combustor_area_ratio: f64,
-    /// Combustor length [m] (Shapiro only); `None` → ramp-2 end to x_nozzle.
+    /// Combustor length \[m\] (Shapiro only); `None` → ramp-2 end to x_nozzle.
     pub combustor_length_m: Option<f64>,
     /// Heat-release shape θ_b ∈ [1, 10] of Tt(χ) (Shapiro only; 1 linear, 10 front-loaded).
     pub heat_release_shape: f64,
@@ -121,15 +121,15 @@ pub struct EngineConfig {
     pub thrust_bookkeeping: ThrustBookkeeping,
     /// Report `no_ignition` when the combustor entry is colder than `ignition_temperature_k`.
     pub ignition_check: bool,
-    /// Ignition threshold [K] (845 K for H2, LOGAN).
+    /// Ignition threshold \[K\] (845 K for H2, LOGAN).
     pub ignition_temperature_k: f64,
     /// Lowest engine Mach number M∞ cos β of the model's range.
     pub mach_min: f64,
     /// Highest engine Mach number of the model's range.
     pub mach_max: f64,
-    /// Largest |α| of the model's range [deg].
+    /// Largest |α| of the model's range \[deg\].
     pub alpha_max_deg: f64,
-    /// Largest |β| of the model's range [deg].
+    /// Largest |β| of the model's range \[deg\].
     pub beta_max_deg: f64,
 }
 
@@ -170,7 +170,7 @@ impl EngineConfig {
         self.f_st.unwrap_or(self.fuel.f_st())
     }
 
-    /// Heating value in use [J/kg].
+    /// Heating value in use \[J/kg\].
     pub fn heating_value_j_kg(&self) -> f64 {
         self.heating_value_j_kg
             .unwrap_or(self.fuel.heating_value_j_kg())
@@ -314,7 +314,7 @@ impl EngineConfig {
     }
 }
 
-/// The commented default `[engine]` section (TOML), for `ahv config default`.
+/// The commented default `\[engine\]` section (TOML), for `ahv config default`.
 pub fn default_toml_section() -> String {
     r#"[engine]
 # Scramjet model (issue 4; shared/reference/scramjet.md). The paper does not name its fuel.

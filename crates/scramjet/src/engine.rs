@@ -10,9 +10,9 @@ use crate::nozzle::{AfterbodyPressure, PlumeLaw, PrandtlMeyerLaw, internal_expan
 use ahv_gas::isentropic::{Branch, area_ratio, mach_from_area_ratio, p0_over_p, t0_over_t};
 use serde::Serialize;
 
-/// Gas constant of air for the flow relations [J/(kg·K)].
+/// Gas constant of air for the flow relations \[J/(kg·K)\].
 pub const R_AIR_J_KG_K: f64 = ahv_gas::R_AIR_J_KG_K;
-/// Standard gravity for the specific impulse [m/s²].
+/// Standard gravity for the specific impulse \[m/s²\].
 pub const G0_M_S2: f64 = 9.80665;
 
 /// Outcome of an engine evaluation (serde words are the CLI's `status`).
@@ -52,11 +52,11 @@ impl EngineStatus {
 pub struct FlightState {
     /// Free-stream Mach number.
     pub mach: f64,
-    /// Angle of attack [rad].
+    /// Angle of attack \[rad\].
     pub alpha_rad: f64,
-    /// Sideslip [rad].
+    /// Sideslip \[rad\].
     pub beta_rad: f64,
-    /// Geometric altitude [m].
+    /// Geometric altitude \[m\].
     pub altitude_m: f64,
     /// Fuel equivalence ratio δT (≥ 0).
     pub phi: f64,
@@ -68,27 +68,27 @@ pub struct Station {
     /// Station name (`freestream`, `ramp1`, `ramp2`, `combustor_inlet`, `combustor_exit`,
     /// `nozzle_exit`, `afterbody`).
     pub name: &'static str,
-    /// Axial position (geometry frame) [m]; `None` for the free stream.
+    /// Axial position (geometry frame) \[m\]; `None` for the free stream.
     pub x_m: Option<f64>,
     /// Mach number.
     pub mach: f64,
-    /// Static pressure [Pa].
+    /// Static pressure \[Pa\].
     pub p_pa: f64,
-    /// Static temperature [K].
+    /// Static temperature \[K\].
     pub t_k: f64,
-    /// Total pressure [Pa].
+    /// Total pressure \[Pa\].
     pub pt_pa: f64,
-    /// Total temperature [K].
+    /// Total temperature \[K\].
     pub tt_k: f64,
-    /// Velocity [m/s].
+    /// Velocity \[m/s\].
     pub velocity_m_s: f64,
-    /// Density [kg/m³].
+    /// Density \[kg/m³\].
     pub density_kg_m3: f64,
-    /// Stream-tube area normal to the flow [m²] (`None` on the afterbody).
+    /// Stream-tube area normal to the flow \[m²\] (`None` on the afterbody).
     pub area_m2: Option<f64>,
-    /// Mass flow through the station [kg/s].
+    /// Mass flow through the station \[kg/s\].
     pub mass_flow_kg_s: f64,
-    /// Stream thrust ṁV + pA [N] (`None` on the afterbody).
+    /// Stream thrust ṁV + pA \[N\] (`None` on the afterbody).
     pub stream_thrust_n: Option<f64>,
 }
 
@@ -130,40 +130,40 @@ pub struct EnginePoint {
     pub status: EngineStatus,
     /// Stations in flow order (as far as the flow gets).
     pub stations: Vec<Station>,
-    /// Free-stream dynamic pressure ½ρ∞V∞² [Pa] (full Mach, the coefficients' normaliser).
+    /// Free-stream dynamic pressure ½ρ∞V∞² \[Pa\] (full Mach, the coefficients' normaliser).
     pub dynamic_pressure_pa: f64,
     /// Engine Mach number M∞ cos β.
     pub engine_mach: f64,
-    /// Captured air [kg/s].
+    /// Captured air \[kg/s\].
     pub air_mass_flow_kg_s: Option<f64>,
     /// Captured free-stream height over the lip height (1 = full capture; > 1 possible behind
     /// an expanding first ramp; `None` when the lip hides behind the apex line).
     pub capture_ratio: Option<f64>,
     /// The ramp shocks intersect ahead of the lip (approximate capture).
     pub shock_interaction: bool,
-    /// Fuel flow φ f_st ṁ_a [kg/s].
+    /// Fuel flow φ f_st ṁ_a \[kg/s\].
     pub fuel_flow_kg_s: Option<f64>,
     /// Constant-area (Rayleigh) thermal-choking equivalence ratio at this combustor entry.
     pub phi_choke: Option<f64>,
     /// Uninstalled thrust T_c (stream-thrust balance, §7, control volume per
-    /// `thrust_bookkeeping`) [N].
+    /// `thrust_bookkeeping`) \[N\].
     pub thrust_uninstalled_n: Option<f64>,
-    /// Momentum the captured air loses on the forebody, ṁ_a(V∞ − V_1) [N] (the difference of the
+    /// Momentum the captured air loses on the forebody, ṁ_a(V∞ − V_1) \[N\] (the difference of the
     /// two bookkeepings; with `internal` it is part of the aerodynamic forebody force).
     pub forebody_momentum_loss_n: Option<f64>,
-    /// Afterbody axial force T_n [N].
+    /// Afterbody axial force T_n \[N\].
     pub thrust_afterbody_n: Option<f64>,
-    /// Total thrust T = T_c + T_n along body x [N].
+    /// Total thrust T = T_c + T_n along body x \[N\].
     pub thrust_n: Option<f64>,
     /// Afterbody share T_n/T (`None` when T ≤ 0).
     pub afterbody_share: Option<f64>,
-    /// Propulsive normal force (up positive) [N].
+    /// Propulsive normal force (up positive) \[N\].
     pub normal_force_n: Option<f64>,
-    /// Propulsive pitching moment about the moment reference (nose up positive) [N·m].
+    /// Propulsive pitching moment about the moment reference (nose up positive) \[N·m\].
     pub pitch_moment_nm: Option<f64>,
-    /// Specific impulse T/(g0 ṁ_f) [s] (`None` without fuel).
+    /// Specific impulse T/(g0 ṁ_f) \[s\] (`None` without fuel).
     pub isp_s: Option<f64>,
-    /// Uninstalled specific impulse T_c/(g0 ṁ_f) [s].
+    /// Uninstalled specific impulse T_c/(g0 ṁ_f) \[s\].
     pub isp_uninstalled_s: Option<f64>,
     /// C_Tc = T_c/(q∞S).
     pub c_thrust_c: Option<f64>,
@@ -175,7 +175,7 @@ pub struct EnginePoint {
     pub c_drag_e: Option<f64>,
     /// C_me = M_e/(q∞S c_A).
     pub c_pitch_e: Option<f64>,
-    /// Internal-wall axial force from the stream-thrust balance F_e − F_1 [N].
+    /// Internal-wall axial force from the stream-thrust balance F_e − F_1 \[N\].
     pub internal_wall_force_n: Option<f64>,
     /// The same force integrated on the walls (∫p dA − friction; level 1 combustor and the
     /// internal nozzle): closes the balance.

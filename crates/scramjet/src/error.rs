@@ -38,7 +38,7 @@ impl std::fmt::Display for Problem {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The `[engine]` configuration or the engine geometry has one or more invalid values
+    /// The `\[engine\]` configuration or the engine geometry has one or more invalid values
     /// (every problem found is listed).
     #[error("invalid engine configuration: {}", join(.0))]
     Config(Vec<Problem>),

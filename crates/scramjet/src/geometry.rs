@@ -18,35 +18,35 @@ use crate::error::{Error, Problem, Result};
 ///   normal force ≈ 1.6 m aft of it, i.e. on the afterbody (`paper-model.md` §3).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct EngineGeometry {
-    /// Body length L [m].
+    /// Body length L \[m\].
     pub length_m: f64,
-    /// Ramp 1 inclination δ1 to body x [rad].
+    /// Ramp 1 inclination δ1 to body x \[rad\].
     pub ramp1_angle_rad: f64,
-    /// End of ramp 1 [m].
+    /// End of ramp 1 \[m\].
     pub ramp1_end_x_m: f64,
-    /// Ramp 2 inclination δ2 to body x (absolute) [rad].
+    /// Ramp 2 inclination δ2 to body x (absolute) \[rad\].
     pub ramp2_angle_rad: f64,
-    /// End of ramp 2 = start of the combustor roof [m].
+    /// End of ramp 2 = start of the combustor roof \[m\].
     pub ramp2_end_x_m: f64,
-    /// Cowl lip position [m].
+    /// Cowl lip position \[m\].
     pub cowl_lip_x_m: f64,
-    /// Cowl trailing edge [m].
+    /// Cowl trailing edge \[m\].
     pub cowl_end_x_m: f64,
-    /// Cowl (engine bottom) height, geometry frame [m] (negative: below the nose line).
+    /// Cowl (engine bottom) height, geometry frame \[m\] (negative: below the nose line).
     pub cowl_z_m: f64,
-    /// Engine / afterbody junction x_nozzle·L [m].
+    /// Engine / afterbody junction x_nozzle·L \[m\].
     pub nozzle_x_m: f64,
-    /// Afterbody (outer nozzle) inclination to the engine axis [rad].
+    /// Afterbody (outer nozzle) inclination to the engine axis \[rad\].
     pub afterbody_angle_rad: f64,
-    /// Engine width [m].
+    /// Engine width \[m\].
     pub engine_width_m: f64,
-    /// Reference area S [m²].
+    /// Reference area S \[m²\].
     pub s_m2: f64,
-    /// Mean aerodynamic chord c_A [m].
+    /// Mean aerodynamic chord c_A \[m\].
     pub c_m: f64,
-    /// Moment reference x (geometry frame) [m].
+    /// Moment reference x (geometry frame) \[m\].
     pub moment_ref_x_m: f64,
-    /// Moment reference z (geometry frame) [m].
+    /// Moment reference z (geometry frame) \[m\].
     pub moment_ref_z_m: f64,
 }
 
@@ -74,24 +74,24 @@ impl Default for EngineGeometry {
 }
 
 impl EngineGeometry {
-    /// Lower-surface height z(x) of the forebody ramps and the combustor roof [m] (x ≤ x_nozzle).
+    /// Lower-surface height z(x) of the forebody ramps and the combustor roof \[m\] (x ≤ x_nozzle).
     pub fn forebody_z_m(&self, x_m: f64) -> f64 {
         let x1 = x_m.min(self.ramp1_end_x_m);
         let x2 = (x_m.min(self.ramp2_end_x_m) - self.ramp1_end_x_m).max(0.0);
         -(x1 * self.ramp1_angle_rad.tan() + x2 * self.ramp2_angle_rad.tan())
     }
 
-    /// Combustor roof height (the lower surface behind ramp 2) [m].
+    /// Combustor roof height (the lower surface behind ramp 2) \[m\].
     pub fn combustor_roof_z_m(&self) -> f64 {
         self.forebody_z_m(self.ramp2_end_x_m)
     }
 
-    /// Combustor channel height (roof to cowl) [m].
+    /// Combustor channel height (roof to cowl) \[m\].
     pub fn combustor_height_m(&self) -> f64 {
         self.combustor_roof_z_m() - self.cowl_z_m
     }
 
-    /// Afterbody surface height z(x) for x ≥ x_nozzle [m].
+    /// Afterbody surface height z(x) for x ≥ x_nozzle \[m\].
     pub fn afterbody_z_m(&self, x_m: f64) -> f64 {
         self.combustor_roof_z_m() + (x_m - self.nozzle_x_m) * self.afterbody_angle_rad.tan()
     }
@@ -102,7 +102,7 @@ impl EngineGeometry {
         (self.afterbody_z_m(self.cowl_end_x_m) - self.cowl_z_m) / self.combustor_height_m()
     }
 
-    /// Thrust-line height: the combustor mid-height [m].
+    /// Thrust-line height: the combustor mid-height \[m\].
     pub fn thrust_line_z_m(&self) -> f64 {
         0.5 * (self.combustor_roof_z_m() + self.cowl_z_m)
     }

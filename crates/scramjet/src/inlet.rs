@@ -9,9 +9,9 @@ use ahv_gas::prandtl_meyer::expand;
 /// The flow behind one ramp.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RampFlow {
-    /// Deflection of this ramp relative to the upstream flow [rad] (> 0 compression).
+    /// Deflection of this ramp relative to the upstream flow \[rad\] (> 0 compression).
     pub turn_rad: f64,
-    /// Shock angle relative to the upstream flow [rad]; `None` for an expansion.
+    /// Shock angle relative to the upstream flow \[rad\]; `None` for an expansion.
     pub shock_angle_rad: Option<f64>,
     /// Mach number behind.
     pub mach: f64,
@@ -28,9 +28,9 @@ pub struct Inlet {
     pub ramp1: RampFlow,
     /// Ramp 2 (from the ramp-1 state).
     pub ramp2: RampFlow,
-    /// Captured free-stream height h∞ [m] (ṁ_a = ρ∞V∞h∞w).
+    /// Captured free-stream height h∞ \[m\] (ṁ_a = ρ∞V∞h∞w).
     pub capture_height_m: f64,
-    /// Height of the lip above the body line in the free-stream frame [m] (h∞ of full capture;
+    /// Height of the lip above the body line in the free-stream frame \[m\] (h∞ of full capture;
     /// ≤ 0 when the lip hides behind the apex line at large negative α).
     pub lip_height_m: f64,
     /// The ramp shocks intersect ahead of the lip (shock–shock interaction; the model ignores

@@ -15,14 +15,14 @@ pub fn internal_expansion(m3: f64, area_ratio_e3: f64, g: f64) -> Option<(f64, f
 /// Net pressure load of the exhaust on the afterbody, per unit width.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AfterbodyLoad {
-    /// ∫(p − p∞) dx over the horizontal projection [N/m] (≥ 0): the normal (lift) force per
+    /// ∫(p − p∞) dx over the horizontal projection \[N/m\] (≥ 0): the normal (lift) force per
     /// width; the axial (thrust) force per width is this times tan(afterbody angle).
     pub net_force_per_width_n_m: f64,
     /// Centre of that net load from the start of the loaded length, as a fraction of it.
     pub centre_fraction: f64,
-    /// Surface pressure at the start of the loaded length [Pa].
+    /// Surface pressure at the start of the loaded length \[Pa\].
     pub p_start_pa: f64,
-    /// Surface pressure at the end [Pa].
+    /// Surface pressure at the end \[Pa\].
     pub p_end_pa: f64,
     /// Mach number on the surface after the turn (Prandtl–Meyer law only).
     pub surface_mach: Option<f64>,

@@ -11,11 +11,11 @@ use rayon::prelude::*;
 pub struct SweepAxes {
     /// Free-stream Mach numbers.
     pub mach: Vec<f64>,
-    /// Angles of attack [rad].
+    /// Angles of attack \[rad\].
     pub alpha_rad: Vec<f64>,
-    /// Sideslip angles [rad].
+    /// Sideslip angles \[rad\].
     pub beta_rad: Vec<f64>,
-    /// Geometric altitudes [m].
+    /// Geometric altitudes \[m\].
     pub altitude_m: Vec<f64>,
     /// Equivalence ratios δT.
     pub phi: Vec<f64>,
@@ -75,19 +75,19 @@ pub struct SweepRow {
     pub c_drag_e: Option<f64>,
     /// C_me.
     pub c_pitch_e: Option<f64>,
-    /// Fuel flow [kg/s].
+    /// Fuel flow \[kg/s\].
     pub fuel_flow_kg_s: Option<f64>,
-    /// Captured air [kg/s].
+    /// Captured air \[kg/s\].
     pub air_mass_flow_kg_s: Option<f64>,
-    /// Uninstalled thrust [N].
+    /// Uninstalled thrust \[N\].
     pub thrust_uninstalled_n: Option<f64>,
-    /// Afterbody thrust [N].
+    /// Afterbody thrust \[N\].
     pub thrust_afterbody_n: Option<f64>,
-    /// Total thrust [N].
+    /// Total thrust \[N\].
     pub thrust_n: Option<f64>,
-    /// Specific impulse [s].
+    /// Specific impulse \[s\].
     pub isp_s: Option<f64>,
-    /// Dynamic pressure [Pa].
+    /// Dynamic pressure \[Pa\].
     pub dynamic_pressure_pa: f64,
     /// Rayleigh choking equivalence ratio.
     pub phi_choke: Option<f64>,
