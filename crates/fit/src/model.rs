@@ -1,7 +1,7 @@
 //! The `ahv-model/1` model file (INTERFACE.md, "Model files"): vehicle data, the twelve
 //! coefficient models of Eqs. 2–13 as term lists with values, and the validity ranges.
 //!
-//! Each coefficient is `Σ values\[k\] · term_k(vars)` over the variables [`VARIABLES`]
+//! Each coefficient is `Σ values[k] · term_k(vars)` over the variables [`VARIABLES`]
 //! (angles in degrees, altitude in km, `phi` = δT); the totals follow Eqs. 14–17:
 //! `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
 //! Terms are compiled once when the model is built or loaded; [`Model::eval`] does no string work.
@@ -109,7 +109,7 @@ impl VehicleData {
     }
 }
 
-/// A closed interval `\[min, max\]`.
+/// A closed interval `[min, max]`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Interval {
     /// Lower end.
@@ -119,7 +119,7 @@ pub struct Interval {
 }
 
 impl Interval {
-    /// `\[min, max\]`.
+    /// `[min, max]`.
     pub fn new(min: f64, max: f64) -> Interval {
         Interval { min, max }
     }
@@ -220,7 +220,7 @@ impl Validity {
     }
 }
 
-/// One coefficient model: `Σ values\[k\] · terms\[k\]`.
+/// One coefficient model: `Σ values[k] · terms[k]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CoefficientModel {
     /// Terms in the `--terms` syntax over [`VARIABLES`].

@@ -6,9 +6,9 @@
 //! ```text
 //! list    := term ("," term)*
 //! term    := sum
-//! sum     := \["+" | "-"\] product (("+" | "-") product)*
+//! sum     := ["+" | "-"] product (("+" | "-") product)*
 //! product := power (("*" | "/") power)*
-//! power   := primary ["^" \["+" | "-"\] NUMBER]
+//! power   := primary ["^" ["+" | "-"] NUMBER]
 //! primary := NUMBER | NAME | FUNC "(" sum ")" | "(" sum ")"
 //! FUNC    := "sqrt" | "cos" | "sin"
 //! NAME    := [A-Za-z_][A-Za-z0-9_]*
@@ -450,7 +450,7 @@ enum Op {
 /// Largest stack depth a compiled term may need (checked at compile time).
 const MAX_STACK: usize = 128;
 
-/// A term compiled against a list of variable names: evaluation reads `vars\[index\]`.
+/// A term compiled against a list of variable names: evaluation reads `vars[index]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompiledTerm {
     ops: Vec<Op>,
@@ -677,7 +677,7 @@ impl TermList {
         }
     }
 
-    /// `Σ values\[k\] · term_k(vars)`, summed in term order.
+    /// `Σ values[k] · term_k(vars)`, summed in term order.
     #[inline]
     pub fn dot(&self, values: &[f64], vars: &[f64]) -> f64 {
         let mut s = 0.0;
