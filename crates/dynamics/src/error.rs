@@ -1,0 +1,79 @@
+//! The crate's error type: bad input or work that could not start. Physics outcomes (no trim,
+//! divergence, leaving the model's range) are statuses, never errors.
+
+/// Errors of `ahv-dynamics`.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input value is outside its allowed range (field, value, allowed range).
+    #[error("{field} = {value} is invalid: allowed {allowed}")]
+    Invalid {
+        /// Name of the field (with its unit suffix).
+        field: String,
+        /// The value given.
+        value: f64,
+        /// The allowed range, in words.
+        allowed: String,
+    },
+    /// The inertia tensor is not physical (Γ = IxIz − Ixz² ≤ 0 or a triangle inequality fails)
+    /// and the caller did not opt in to it.
+    #[error(
+        "inertia is not physical: ix = {ix_kg_m2}, iy = {iy_kg_m2}, iz = {iz_kg_m2}, ixz = {ixz_kg_m2} kg·m² \
+         ({why}); |ixz| must be < sqrt(ix·iz) = {limit_kg_m2:.4} kg·m² — the paper prints 430, most likely a \
+         misprint of 43; pass the explicit opt-in to use it anyway"
+    )]
+    NonPhysicalInertia {
+        /// I_x [kg·m²].
+        ix_kg_m2: f64,
+        /// I_y [kg·m²].
+        iy_kg_m2: f64,
+        /// I_z [kg·m²].
+        iz_kg_m2: f64,
+        /// I_xz [kg·m²].
+        ixz_kg_m2: f64,
+        /// √(I_x I_z) [kg·m²].
+        limit_kg_m2: f64,
+        /// Which condition failed.
+        why: String,
+    },
+    /// The atmosphere cannot be evaluated at this altitude.
+    #[error(transparent)]
+    Atmosphere(#[from] ahv_gas::atmosphere::AtmosphereError),
+    /// The LQR design failed (the Riccati equation has no stabilizing solution here).
+    #[error("LQR design failed: {0}")]
+    Lqr(String),
+    /// The trim needed by the request was not found (status given).
+    #[error(
+        "no usable trim at speed_m_s = {speed_m_s}, altitude_km = {altitude_km}: status {status}"
+    )]
+    NoTrim {
+        /// Speed [m/s].
+        speed_m_s: f64,
+        /// Altitude [km].
+        altitude_km: f64,
+        /// The trim status word.
+        status: String,
+    },
+    /// Writing the MCAP log failed.
+    #[error("MCAP: {0}")]
+    Mcap(#[from] mcap::McapError),
+    /// JSON serialization failed.
+    #[error("JSON: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// `Result` with this crate's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `value` is finite and within `[lo, hi]`.
+pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<()> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(Error::Invalid {
+            field: field.to_string(),
+            value,
+            allowed: format!("{lo} to {hi}{unit}"),
+        })
+    }
+}
