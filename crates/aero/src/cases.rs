@@ -29,6 +29,29 @@ impl CaseMesh {
     }
 }
 
+impl crate::sweep::MeshSource for CaseMesh {
+    fn reference(&self) -> RefGeometry {
+        self.reference
+    }
+
+    /// Every part as a fixed airframe component (deflections are ignored).
+    fn components(
+        &self,
+        _d: &crate::sweep::DeflectionsRad,
+    ) -> crate::error::Result<Vec<crate::sweep::ComponentPanels>> {
+        Ok(self
+            .parts
+            .iter()
+            .map(|(name, panels)| crate::sweep::ComponentPanels {
+                name: name.clone(),
+                moves: crate::sweep::Moves::Fixed,
+                kind: crate::sweep::PartKind::Airframe,
+                panels: panels.clone(),
+            })
+            .collect())
+    }
+}
+
 /// A quad panel from four corners in order around the face: centroid = mean of the corners,
 /// area and normal from the diagonals (A = ½|d1 × d2|, exact vector area even when the quad is
 /// not planar). `outward` is any vector on the outward side; the normal is flipped to it.

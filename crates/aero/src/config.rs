@@ -7,8 +7,8 @@
 //! Cp = −2/(γM∞²) for M∞ ≥ 2.56. Per-component overrides by component name.
 
 use crate::error::{Error, Result};
-use crate::methods::{MachConstants, Method, pressure_coefficient_sin};
 use crate::kernel::{GroupSums, PanelSet};
+use crate::methods::{MachConstants, Method, pressure_coefficient_sin};
 use crate::sweep::{PartKind, PressureLaws};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -129,7 +129,10 @@ pub struct MethodLaws {
 
 impl MethodLaws {
     /// Validates `config` and checks that every override names one of `component_names`.
-    pub fn new<'a>(config: &AeroConfig, component_names: impl IntoIterator<Item = &'a str>) -> Result<Self> {
+    pub fn new<'a>(
+        config: &AeroConfig,
+        component_names: impl IntoIterator<Item = &'a str>,
+    ) -> Result<Self> {
         config.validate()?;
         let names: Vec<&str> = component_names.into_iter().collect();
         for key in config.components.keys() {
@@ -141,7 +144,9 @@ impl MethodLaws {
                 ));
             }
         }
-        Ok(MethodLaws { config: config.clone() })
+        Ok(MethodLaws {
+            config: config.clone(),
+        })
     }
 
     /// The configuration.
@@ -154,15 +159,22 @@ impl PressureLaws for MethodLaws {
     type AtMach = MachConstants;
     type Choice = SideMethods;
 
-    fn at_mach(&self, mach: f64) -> MachConstants {
-        MachConstants::new(mach, self.config.gamma)
+    fn at_mach(&self, mach: f64) -> Result<MachConstants> {
+        Ok(MachConstants::new(mach, self.config.gamma)?)
     }
 
     fn choice(&self, name: &str, kind: PartKind) -> SideMethods {
         self.config.methods_for(name, kind)
     }
 
-    fn integrate(&self, k: &MachConstants, c: SideMethods, set: &PanelSet, g: usize, v: [f64; 3]) -> GroupSums {
+    fn integrate(
+        &self,
+        k: &MachConstants,
+        c: SideMethods,
+        set: &PanelSet,
+        g: usize,
+        v: [f64; 3],
+    ) -> GroupSums {
         let (w, l) = (c.windward, c.leeward);
         set.integrate_group(
             g,

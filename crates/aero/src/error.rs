@@ -16,6 +16,10 @@ pub enum Error {
         /// The allowed range or set.
         allowed: String,
     },
+    /// A gas-dynamics relation rejected its input (e.g. the per-Mach constants of the pressure
+    /// methods at an unsupported Mach number or γ).
+    #[error(transparent)]
+    Gas(#[from] ahv_gas::Error),
 }
 
 impl Error {

@@ -17,6 +17,7 @@
 
 pub mod cases;
 pub mod coefficients;
+pub mod config;
 pub mod error;
 pub mod kernel;
 pub mod methods;
@@ -25,5 +26,6 @@ pub mod sweep;
 pub use nalgebra;
 
 pub use coefficients::{Coefficients, Condition};
+pub use config::{AeroConfig, MethodLaws, SideMethods};
 pub use error::{Error, Result};
 pub use kernel::{BodySums, PanelInput, PanelSet, RefGeometry};
