@@ -335,6 +335,18 @@ impl crate::sweep::MeshSource for ToyVehicle {
     }
 }
 
+/// The geometry of the benches at about `target_panels` aerodynamic panels (0: the default
+/// resolution).
+pub fn bench_vehicle(target_panels: usize) -> Box<dyn crate::sweep::MeshSource> {
+    let target = if target_panels == 0 {
+        5_000
+    } else {
+        target_panels
+    };
+    let n = ((target as f64 / 14.0).sqrt().round() as usize).max(1);
+    Box::new(ToyVehicle { n })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
