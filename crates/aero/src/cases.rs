@@ -29,6 +29,29 @@ impl CaseMesh {
     }
 }
 
+impl crate::sweep::MeshSource for CaseMesh {
+    fn reference(&self) -> RefGeometry {
+        self.reference
+    }
+
+    /// Every part as a fixed airframe component (deflections are ignored).
+    fn components(
+        &self,
+        _d: &crate::sweep::DeflectionsRad,
+    ) -> crate::error::Result<Vec<crate::sweep::ComponentPanels>> {
+        Ok(self
+            .parts
+            .iter()
+            .map(|(name, panels)| crate::sweep::ComponentPanels {
+                name: name.clone(),
+                moves: crate::sweep::Moves::Fixed,
+                kind: crate::sweep::PartKind::Airframe,
+                panels: panels.clone(),
+            })
+            .collect())
+    }
+}
+
 /// A quad panel from four corners in order around the face: centroid = mean of the corners,
 /// area and normal from the diagonals (A = ½|d1 × d2|, exact vector area even when the quad is
 /// not planar). `outward` is any vector on the outward side; the normal is flipped to it.
@@ -310,6 +333,18 @@ impl crate::sweep::MeshSource for ToyVehicle {
             mk("tail", Moves::Dr, PartKind::LiftingSurface, tail),
         ])
     }
+}
+
+/// The geometry of the benches at about `target_panels` aerodynamic panels (0: the default
+/// resolution).
+pub fn bench_vehicle(target_panels: usize) -> Box<dyn crate::sweep::MeshSource> {
+    let target = if target_panels == 0 {
+        5_000
+    } else {
+        target_panels
+    };
+    let n = ((target as f64 / 14.0).sqrt().round() as usize).max(1);
+    Box::new(ToyVehicle { n })
 }
 
 #[cfg(test)]
