@@ -669,10 +669,16 @@ impl Model {
         let out = self.eval(x);
         for (n, v) in out.as_pairs() {
             if !v.is_finite() {
+                let at: Vec<String> = VARIABLES
+                    .iter()
+                    .zip(x.as_array())
+                    .map(|(k, v)| format!("{k} = {v}"))
+                    .collect();
                 return Err(Error::invalid(
-                    n,
+                    format!("{n} at {}", at.join(", ")),
                     v,
-                    "a finite value: the point lies outside the domain of this coefficient's terms",
+                    "a finite value: the point lies outside the domain of this coefficient's \
+                     terms (e.g. a square root of a negative Mach number)",
                 ));
             }
         }
