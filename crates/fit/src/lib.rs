@@ -24,6 +24,7 @@
 //! ```
 
 pub mod error;
+pub mod lstsq;
 pub mod model;
 pub mod paper;
 pub mod terms;
