@@ -53,7 +53,10 @@ pub mod cases;
 pub mod eom;
 pub mod error;
 pub mod integrate;
+pub mod linearize;
+pub mod lqr;
 pub mod model;
+pub mod simulate;
 pub mod trim;
 
 pub use eom::{Controls, State, Vehicle6Dof, derivatives};

@@ -1,0 +1,519 @@
+//! Simulation from trim: fixed-step RK4 (default 1 kHz) on the 12 states plus fuel used, a
+//! controller sampled at every step (zero-order hold), input schedules (steps, doublets) added on
+//! top, saturation to the model's control ranges, and stops as statuses: `ground`, `non_finite`,
+//! `left_model_range` (Mach, α or β outside the model's validity), `limit_exceeded` (q or heating
+//! above the given maxima), `left_atmosphere` (US76 range). Samples go to a sink at the log rate
+//! (and at the stop), so a diverging run still logs up to where it diverged.
+
+use crate::eom::{Controls, Evaluation, State, Vehicle6Dof, evaluate};
+use crate::error::{Result, check_range};
+use crate::integrate::rk4_step;
+use crate::model::ForceModel;
+
+/// A controller: controls from time and state (called once per integration step).
+pub trait Controller {
+    /// The commanded controls at time `t_s` and state `x`.
+    fn controls(&mut self, t_s: f64, x: &State) -> Controls;
+}
+
+/// Holds fixed controls (open loop).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OpenLoop(pub Controls);
+
+impl Controller for OpenLoop {
+    fn controls(&mut self, _t_s: f64, _x: &State) -> Controls {
+        self.0
+    }
+}
+
+impl Controller for crate::lqr::LqrController {
+    fn controls(&mut self, _t_s: f64, x: &State) -> Controls {
+        self.law(x)
+    }
+}
+
+impl<F: FnMut(f64, &State) -> Controls> Controller for F {
+    fn controls(&mut self, t_s: f64, x: &State) -> Controls {
+        self(t_s, x)
+    }
+}
+
+/// Which input a schedule entry moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InputChannel {
+    /// Both elevons together (pitch).
+    De,
+    /// Elevons differentially (roll): δe1 += a, δe2 −= a.
+    Da,
+    /// Port elevon.
+    De1,
+    /// Starboard elevon.
+    De2,
+    /// Rudder.
+    Dr,
+    /// δT.
+    Phi,
+}
+
+/// Shape of a schedule entry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InputShape {
+    /// +amplitude for `duration_s` from `start_s` (duration ≤ 0: held to the end).
+    Step,
+    /// +amplitude for `duration_s/2`, then −amplitude for `duration_s/2`.
+    Doublet,
+}
+
+/// One entry of an input schedule (added to the controller's output).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct InputEvent {
+    /// Input moved.
+    pub channel: InputChannel,
+    /// Shape.
+    pub shape: InputShape,
+    /// Start time [s].
+    pub start_s: f64,
+    /// Duration [s].
+    pub duration_s: f64,
+    /// Amplitude [rad for surfaces; δT units for `phi`].
+    pub amplitude: f64,
+}
+
+impl InputEvent {
+    /// The offset this entry adds at time `t`.
+    pub fn value(&self, t: f64) -> f64 {
+        let s = t - self.start_s;
+        if s < 0.0 {
+            return 0.0;
+        }
+        match self.shape {
+            InputShape::Step => {
+                if self.duration_s <= 0.0 || s < self.duration_s {
+                    self.amplitude
+                } else {
+                    0.0
+                }
+            }
+            InputShape::Doublet => {
+                if s < 0.5 * self.duration_s {
+                    self.amplitude
+                } else if s < self.duration_s {
+                    -self.amplitude
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// Options of [`simulate`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimOptions {
+    /// Duration [s].
+    pub duration_s: f64,
+    /// Integration step [s] (default 1e-3).
+    pub dt_s: f64,
+    /// Log rate [Hz] (default 50).
+    pub log_rate_hz: f64,
+    /// Input schedule.
+    pub inputs: Vec<InputEvent>,
+    /// Stop when q exceeds this [Pa] (default 9e4, Eq. 49).
+    pub q_max_pa: f64,
+    /// Stop when heating exceeds this [W/m²] (default 7.9e5, Eq. 50).
+    pub heating_max_w_m2: f64,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            duration_s: 10.0,
+            dt_s: 1e-3,
+            log_rate_hz: 50.0,
+            inputs: Vec::new(),
+            q_max_pa: 9e4,
+            heating_max_w_m2: 7.9e5,
+        }
+    }
+}
+
+/// How a simulation ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SimStatus {
+    /// Reached the duration.
+    Completed,
+    /// Altitude reached zero.
+    Ground,
+    /// A state became non-finite.
+    NonFinite,
+    /// Mach, α or β left the model's validity ranges.
+    LeftModelRange,
+    /// Dynamic pressure or heating exceeded its maximum.
+    LimitExceeded,
+    /// The altitude left the US76 range (above 86 km).
+    LeftAtmosphere,
+}
+
+impl SimStatus {
+    /// The serialized word.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Ground => "ground",
+            Self::NonFinite => "non_finite",
+            Self::LeftModelRange => "left_model_range",
+            Self::LimitExceeded => "limit_exceeded",
+            Self::LeftAtmosphere => "left_atmosphere",
+        }
+    }
+}
+
+/// One logged sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time [s].
+    pub t_s: f64,
+    /// State.
+    pub state: State,
+    /// Applied (saturated) controls.
+    pub controls: Controls,
+    /// Everything the equations computed at this sample.
+    pub eval: Evaluation,
+    /// Fuel used since the start [kg].
+    pub fuel_used_kg: f64,
+}
+
+/// Summary of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimResult {
+    /// Why it ended.
+    pub status: SimStatus,
+    /// Time of the last good state [s].
+    pub t_end_s: f64,
+    /// Final state.
+    pub final_state: State,
+    /// Integration steps taken.
+    pub steps: usize,
+    /// Samples passed to the sink.
+    pub samples: usize,
+    /// Largest |H − H0| seen at the samples [m].
+    pub max_altitude_deviation_m: f64,
+    /// Largest |V − V0| seen at the samples [m/s].
+    pub max_speed_deviation_m_s: f64,
+    /// Fuel used [kg].
+    pub fuel_used_kg: f64,
+    /// Detail of the stop (which quantity left which range).
+    pub detail: Option<String>,
+}
+
+fn saturate<M: ForceModel + ?Sized>(model: &M, u: Controls) -> Controls {
+    let v = model.validity();
+    let cl = |x: f64, lo: f64, hi: f64| if x.is_finite() { x.clamp(lo, hi) } else { x };
+    Controls {
+        de1_rad: cl(u.de1_rad, v.de_rad.min, v.de_rad.max),
+        de2_rad: cl(u.de2_rad, v.de_rad.min, v.de_rad.max),
+        dr_rad: cl(u.dr_rad, v.dr_rad.min, v.dr_rad.max),
+        phi: cl(u.phi, v.phi.min, v.phi.max),
+    }
+}
+
+/// Simulates from `x0` with `controller` plus the schedule; each sample goes to `sink`.
+///
+/// # Errors
+/// Bad options ([`crate::Error::Invalid`]) and the sink's errors; physics stops are statuses.
+pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    x0: &State,
+    controller: &mut C,
+    opts: &SimOptions,
+    sink: &mut dyn FnMut(&Sample) -> Result<()>,
+) -> Result<SimResult> {
+    check_range("duration_s", opts.duration_s, 0.0, 1e6, " s")?;
+    check_range("dt_s", opts.dt_s, 1e-6, 1.0, " s")?;
+    check_range("log_rate_hz", opts.log_rate_hz, 1e-3, 1e6, " Hz")?;
+    let validity = model.validity();
+    let steps = (opts.duration_s / opts.dt_s).round() as usize;
+    let log_every = ((1.0 / opts.log_rate_hz) / opts.dt_s).round().max(1.0) as usize;
+    let h0 = x0.altitude_m();
+    let v0 = x0.v_m_s;
+    let mut y = [0.0; 13];
+    y[..12].copy_from_slice(&x0.to_array());
+    let mut res = SimResult {
+        status: SimStatus::Completed,
+        t_end_s: 0.0,
+        final_state: *x0,
+        steps: 0,
+        samples: 0,
+        max_altitude_deviation_m: 0.0,
+        max_speed_deviation_m_s: 0.0,
+        fuel_used_kg: 0.0,
+        detail: None,
+    };
+    let check = |e: &Evaluation, x: &State| -> Option<(SimStatus, String)> {
+        if !x.is_finite() {
+            return Some((SimStatus::NonFinite, "a state is not finite".into()));
+        }
+        let a = &e.angles;
+        for (name, val, iv, deg) in [
+            ("mach", e.mach, validity.mach, false),
+            ("alpha_deg", a.alpha_rad, validity.alpha_rad, true),
+            ("beta_deg", a.beta_rad, validity.beta_rad, true),
+        ] {
+            if !iv.contains(val) {
+                let f = |v: f64| if deg { v.to_degrees() } else { v };
+                return Some((
+                    SimStatus::LeftModelRange,
+                    format!("{name} = {} outside {} to {}", f(val), f(iv.min), f(iv.max)),
+                ));
+            }
+        }
+        if e.dynamic_pressure_pa > opts.q_max_pa {
+            return Some((
+                SimStatus::LimitExceeded,
+                format!(
+                    "dynamic_pressure_pa = {} > {}",
+                    e.dynamic_pressure_pa, opts.q_max_pa
+                ),
+            ));
+        }
+        if e.heating_w_m2 > opts.heating_max_w_m2 {
+            return Some((
+                SimStatus::LimitExceeded,
+                format!(
+                    "heating_w_m2 = {} > {}",
+                    e.heating_w_m2, opts.heating_max_w_m2
+                ),
+            ));
+        }
+        None
+    };
+    for k in 0..=steps {
+        let t = k as f64 * opts.dt_s;
+        let x = State::from_array(&std::array::from_fn(|i| y[i]));
+        if !x.is_finite() {
+            res.status = SimStatus::NonFinite;
+            res.detail = Some("a state is not finite".into());
+            break;
+        }
+        if x.altitude_m() <= 0.0 {
+            res.status = SimStatus::Ground;
+            res.detail = Some(format!("altitude_m = {}", x.altitude_m()));
+            break;
+        }
+        let mut u = controller.controls(t, &x).to_array();
+        for ev in &opts.inputs {
+            let d = ev.value(t);
+            match ev.channel {
+                InputChannel::De => {
+                    u[0] += d;
+                    u[1] += d;
+                }
+                InputChannel::Da => {
+                    u[0] += d;
+                    u[1] -= d;
+                }
+                InputChannel::De1 => u[0] += d,
+                InputChannel::De2 => u[1] += d,
+                InputChannel::Dr => u[2] += d,
+                InputChannel::Phi => u[3] += d,
+            }
+        }
+        let u = saturate(model, Controls::from_array(&u));
+        let e = match evaluate(veh, model, &x, &u) {
+            Ok(e) => e,
+            Err(err) => {
+                res.status = SimStatus::LeftAtmosphere;
+                res.detail = Some(err.to_string());
+                break;
+            }
+        };
+        let stop = check(&e, &x);
+        res.t_end_s = t;
+        res.final_state = x;
+        res.fuel_used_kg = y[12];
+        if k % log_every == 0 || stop.is_some() || k == steps {
+            res.max_altitude_deviation_m = res
+                .max_altitude_deviation_m
+                .max((x.altitude_m() - h0).abs());
+            res.max_speed_deviation_m_s = res.max_speed_deviation_m_s.max((x.v_m_s - v0).abs());
+            sink(&Sample {
+                t_s: t,
+                state: x,
+                controls: u,
+                eval: e,
+                fuel_used_kg: y[12],
+            })?;
+            res.samples += 1;
+        }
+        if let Some((s, d)) = stop {
+            res.status = s;
+            res.detail = Some(d);
+            break;
+        }
+        if k == steps {
+            break;
+        }
+        let mut f = |_t: f64, z: &[f64; 13]| -> Result<[f64; 13]> {
+            let xs = State::from_array(&std::array::from_fn(|i| z[i]));
+            let ev = evaluate(veh, model, &xs, &u)?;
+            let d = ev.xdot.to_array();
+            let mut out = [0.0; 13];
+            out[..12].copy_from_slice(&d);
+            out[12] = ev.fuel_flow_kg_s;
+            Ok(out)
+        };
+        match rk4_step(&mut f, t, &y, opts.dt_s) {
+            Ok(yn) => y = yn,
+            Err(err) => {
+                res.status = if y[3] - crate::eom::R_E_M < 1000.0 {
+                    SimStatus::Ground
+                } else {
+                    SimStatus::LeftAtmosphere
+                };
+                res.detail = Some(err.to_string());
+                break;
+            }
+        }
+        res.steps += 1;
+    }
+    Ok(res)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cases::PaperEquations;
+    use crate::eom::VehicleOptions;
+    use crate::linearize::linearize;
+    use crate::lqr::{LqrController, LqrWeights};
+    use crate::trim::{TrimOptions, trim};
+
+    fn p1() -> (Vehicle6Dof, PaperEquations, State, Controls) {
+        let m = PaperEquations::default();
+        let veh = Vehicle6Dof::from_model(&m, &VehicleOptions::default()).unwrap();
+        let t = trim(&veh, &m, 1788.2, 24_400.0, &TrimOptions::default()).unwrap();
+        (veh, m, t.state.unwrap(), t.controls.unwrap())
+    }
+
+    #[test]
+    fn lqr_holds_cruise_for_60_s_with_doublet() {
+        let (veh, m, x0, u0) = p1();
+        let lin = linearize(&veh, &m, &x0, &u0).unwrap();
+        let mut c = LqrController::design(&lin, &x0, &u0, &LqrWeights::default()).unwrap();
+        assert!(c.closed_loop_eigenvalues.iter().all(|e| e.0 < 0.0));
+        let opts = SimOptions {
+            duration_s: 60.0,
+            inputs: vec![InputEvent {
+                channel: InputChannel::De,
+                shape: InputShape::Doublet,
+                start_s: 1.0,
+                duration_s: 1.0,
+                amplitude: 0.5f64.to_radians(),
+            }],
+            ..SimOptions::default()
+        };
+        let mut n = 0;
+        let r = simulate(&veh, &m, &x0, &mut c, &opts, &mut |_| {
+            n += 1;
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(r.status, SimStatus::Completed, "{:?}", r.detail);
+        assert_eq!(n, 3001);
+        assert!(
+            r.max_altitude_deviation_m < 50.0,
+            "{}",
+            r.max_altitude_deviation_m
+        );
+        assert!(
+            r.max_speed_deviation_m_s < 5.0,
+            "{}",
+            r.max_speed_deviation_m_s
+        );
+        // The doublet actually disturbed the flight.
+        assert!(r.max_altitude_deviation_m > 1e-3);
+        assert!(r.fuel_used_kg > 0.0);
+    }
+
+    #[test]
+    fn open_loop_diverges_and_stops_with_status() {
+        let (veh, m, x0, u0) = p1();
+        let opts = SimOptions {
+            duration_s: 30.0,
+            inputs: vec![InputEvent {
+                channel: InputChannel::De,
+                shape: InputShape::Step,
+                start_s: 0.0,
+                duration_s: 0.1,
+                amplitude: 0.1f64.to_radians(),
+            }],
+            ..SimOptions::default()
+        };
+        let mut last = 0.0;
+        let r = simulate(&veh, &m, &x0, &mut OpenLoop(u0), &opts, &mut |s| {
+            last = s.t_s;
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(r.status, SimStatus::LeftModelRange, "{:?}", r.detail);
+        assert!(r.t_end_s < 5.0 && r.t_end_s > 0.2, "{}", r.t_end_s);
+        assert_eq!(last, r.t_end_s);
+    }
+
+    #[test]
+    fn small_step_matches_linear_short_period_growth() {
+        // Open loop, tiny elevator pulse: α grows like e^{5.5 t} (dynamics.md §7), so the ratio of
+        // |Δα| between 1.0 s and 1.5 s is ≈ e^{0.5·5.516} = 15.8 (±10 %).
+        let (veh, m, x0, u0) = p1();
+        let opts = SimOptions {
+            duration_s: 1.5,
+            log_rate_hz: 1000.0,
+            inputs: vec![InputEvent {
+                channel: InputChannel::De,
+                shape: InputShape::Step,
+                start_s: 0.0,
+                duration_s: 0.01,
+                amplitude: 1e-6,
+            }],
+            ..SimOptions::default()
+        };
+        let a0 = crate::eom::aero_angles(&x0).alpha_rad;
+        let mut da = Vec::new();
+        simulate(&veh, &m, &x0, &mut OpenLoop(u0), &opts, &mut |s| {
+            da.push((s.t_s, s.eval.angles.alpha_rad - a0));
+            Ok(())
+        })
+        .unwrap();
+        let at = |t: f64| da.iter().find(|p| (p.0 - t).abs() < 1e-9).unwrap().1;
+        let ratio = at(1.5) / at(1.0);
+        assert!(
+            (ratio / (0.5f64 * 5.516).exp() - 1.0).abs() < 0.1,
+            "{ratio}"
+        );
+    }
+
+    #[test]
+    fn schedule_shapes() {
+        let d = InputEvent {
+            channel: InputChannel::Dr,
+            shape: InputShape::Doublet,
+            start_s: 1.0,
+            duration_s: 2.0,
+            amplitude: 0.1,
+        };
+        assert_eq!(d.value(0.5), 0.0);
+        assert_eq!(d.value(1.5), 0.1);
+        assert_eq!(d.value(2.5), -0.1);
+        assert_eq!(d.value(3.5), 0.0);
+        let s = InputEvent {
+            shape: InputShape::Step,
+            duration_s: 0.0,
+            ..d
+        };
+        assert_eq!(s.value(100.0), 0.1);
+    }
+}
