@@ -50,11 +50,13 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod cases;
+pub mod corridor;
 pub mod eom;
 pub mod error;
 pub mod integrate;
 pub mod linearize;
 pub mod lqr;
+pub mod mcap_log;
 pub mod model;
 pub mod simulate;
 pub mod trim;

@@ -1,0 +1,363 @@
+//! Flight corridor (paper §5.2, Eqs. 44–50) on a V × H grid (dynamics.md §6).
+//!
+//! A point is inside iff the trim exists and: each elevon within its limits (Eqs. 44–45), δT
+//! within its limits (Eq. 46), α within its limits (Eq. 47), V_min ≤ V ≤ V_max with
+//! V = Ma·a(H) over the model's Mach range (Eq. 48), q ≤ q_max (Eq. 49), dQ ≤ dQ_max (Eq. 50).
+//! The q and heating limits need no trim: they are altitude floors
+//! (ρ_q = 2 q_max/V², ρ_Q from the heating model, H by bisection on US76), drawn as lines.
+//!
+//! Grids run column by column (one speed per task, rayon when the feature is on) with
+//! continuation along altitude (each trim starts from the cell below); the output order is the
+//! grid order (speed outermost) and identical for any thread count.
+
+use crate::eom::Vehicle6Dof;
+use crate::error::Result;
+use crate::model::ForceModel;
+use crate::trim::{TrimAxes, TrimOptions, TrimResult, TrimStatus, trim};
+
+/// Options of the corridor.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CorridorOptions {
+    /// Trim options (the limits are those of Eqs. 44–47).
+    pub trim: TrimOptions,
+    /// Eq. 49 maximum dynamic pressure [Pa] (default 9e4).
+    pub q_max_pa: f64,
+    /// Eq. 50 maximum heating [W/m²] (default 7.9e5).
+    pub heating_max_w_m2: f64,
+}
+
+impl Default for CorridorOptions {
+    fn default() -> Self {
+        Self {
+            trim: TrimOptions {
+                axes: TrimAxes::Longitudinal,
+                ..TrimOptions::default()
+            },
+            q_max_pa: 9e4,
+            heating_max_w_m2: 7.9e5,
+        }
+    }
+}
+
+/// Names of the constraints, in the order of [`CorridorCell::holds`].
+pub const CONSTRAINTS: [&str; 7] = [
+    "equilibrium",
+    "elevator",
+    "throttle",
+    "alpha",
+    "speed",
+    "dynamic_pressure",
+    "heating",
+];
+
+/// One grid point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CorridorCell {
+    /// Speed [m/s].
+    pub speed_m_s: f64,
+    /// Altitude [m].
+    pub altitude_m: f64,
+    /// The trim.
+    pub trim: TrimResult,
+    /// Whether each constraint of [`CONSTRAINTS`] holds (`None` where it cannot be told: the
+    /// control and α limits without an equilibrium).
+    pub holds: [Option<bool>; 7],
+    /// Inside the corridor.
+    pub inside: bool,
+}
+
+impl CorridorCell {
+    /// Names of the violated constraints (and of those that cannot be told).
+    pub fn violated(&self) -> Vec<&'static str> {
+        CONSTRAINTS
+            .iter()
+            .zip(self.holds.iter())
+            .filter(|(_, h)| **h != Some(true))
+            .map(|(n, _)| *n)
+            .collect()
+    }
+}
+
+/// Evaluates one point (used by the grid and by `--check`).
+///
+/// # Errors
+/// As [`trim`] (bad speed or altitude).
+pub fn corridor_point<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    speed_m_s: f64,
+    altitude_m: f64,
+    opts: &CorridorOptions,
+) -> Result<CorridorCell> {
+    let t = trim(veh, model, speed_m_s, altitude_m, &opts.trim)?;
+    Ok(classify(model, t, opts))
+}
+
+fn classify<M: ForceModel + ?Sized>(
+    model: &M,
+    t: TrimResult,
+    opts: &CorridorOptions,
+) -> CorridorCell {
+    let lim = &opts.trim.limits;
+    let mach_range = model.validity().mach;
+    let has_root = t.root.is_some();
+    let (elev, thr, alpha) = match t.root {
+        Some(r) => (
+            Some(
+                lim.de_rad.contains(r.de_rad + r.da_rad)
+                    && lim.de_rad.contains(r.de_rad - r.da_rad),
+            ),
+            Some(lim.phi.contains(r.phi)),
+            Some(lim.alpha_rad.contains(r.alpha_rad)),
+        ),
+        None => (None, None, None),
+    };
+    let holds = [
+        Some(has_root),
+        elev,
+        thr,
+        alpha,
+        Some(mach_range.contains(t.mach)),
+        Some(t.dynamic_pressure_pa <= opts.q_max_pa),
+        Some(t.heating_w_m2 <= opts.heating_max_w_m2),
+    ];
+    let inside = holds.iter().all(|h| *h == Some(true)) && t.status == TrimStatus::Trimmed;
+    CorridorCell {
+        speed_m_s: t.speed_m_s,
+        altitude_m: t.altitude_m,
+        trim: t,
+        holds,
+        inside,
+    }
+}
+
+fn column<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    v: f64,
+    altitudes_m: &[f64],
+    opts: &CorridorOptions,
+) -> Result<Vec<CorridorCell>> {
+    let mut out = Vec::with_capacity(altitudes_m.len());
+    let mut guess = None;
+    for &h in altitudes_m {
+        let o = CorridorOptions {
+            trim: TrimOptions {
+                initial_guess: guess,
+                ..opts.trim.clone()
+            },
+            ..opts.clone()
+        };
+        let t = trim(veh, model, v, h, &o.trim)?;
+        guess = t.root.map(|r| (r.alpha_rad, r.de_rad, r.phi)).or(guess);
+        out.push(classify(model, t, opts));
+    }
+    Ok(out)
+}
+
+/// The corridor on the grid `speeds_m_s × altitudes_m` (speed outermost).
+///
+/// # Errors
+/// As [`trim`] (bad speed or altitude).
+pub fn corridor<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    speeds_m_s: &[f64],
+    altitudes_m: &[f64],
+    opts: &CorridorOptions,
+) -> Result<Vec<CorridorCell>> {
+    #[cfg(feature = "rayon")]
+    let cols: Vec<Result<Vec<CorridorCell>>> = {
+        use rayon::prelude::*;
+        speeds_m_s
+            .par_iter()
+            .map(|&v| column(veh, model, v, altitudes_m, opts))
+            .collect()
+    };
+    #[cfg(not(feature = "rayon"))]
+    let cols: Vec<Result<Vec<CorridorCell>>> = speeds_m_s
+        .iter()
+        .map(|&v| column(veh, model, v, altitudes_m, opts))
+        .collect();
+    let mut out = Vec::with_capacity(speeds_m_s.len() * altitudes_m.len());
+    for c in cols {
+        out.extend(c?);
+    }
+    Ok(out)
+}
+
+/// A boundary line of the corridor figure: one per constraint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Boundary {
+    /// Constraint name ([`CONSTRAINTS`], or `speed_min` / `speed_max`).
+    pub name: String,
+    /// Points (speed m/s, altitude m).
+    pub points: Vec<(f64, f64)>,
+}
+
+/// Boundary lines: analytic for speed (V = Ma·a(H)), q and heating (altitude floors), from the
+/// grid for the trim constraints (per speed, the midpoint between the last altitude where the
+/// constraint holds and the first where it fails, scanning upward).
+pub fn boundaries<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    cells: &[CorridorCell],
+    speeds_m_s: &[f64],
+    altitudes_m: &[f64],
+    opts: &CorridorOptions,
+) -> Vec<Boundary> {
+    use ahv_gas::atmosphere::{altitude_from_density, us76};
+    let mut out = Vec::new();
+    let nh = altitudes_m.len();
+    for (ci, name) in CONSTRAINTS.iter().enumerate().take(4) {
+        let mut pts = Vec::new();
+        for (iv, &v) in speeds_m_s.iter().enumerate() {
+            let col = &cells[iv * nh..(iv + 1) * nh];
+            for k in 1..nh {
+                let (a, b) = (col[k - 1].holds[ci], col[k].holds[ci]);
+                if a != b && (a == Some(true) || b == Some(true)) {
+                    pts.push((v, 0.5 * (col[k - 1].altitude_m + col[k].altitude_m)));
+                    break;
+                }
+            }
+        }
+        out.push(Boundary {
+            name: name.to_string(),
+            points: pts,
+        });
+    }
+    let mach = model.validity().mach;
+    let (h_lo, h_hi) = altitudes_m
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+            (l.min(x), h.max(x))
+        });
+    let n = 50;
+    for (name, ma) in [("speed_min", mach.min), ("speed_max", mach.max)] {
+        let pts = (0..=n)
+            .filter_map(|k| {
+                let h = h_lo + (h_hi - h_lo) * k as f64 / n as f64;
+                us76(h).ok().map(|a| (ma * a.speed_of_sound_m_s, h))
+            })
+            .collect();
+        out.push(Boundary {
+            name: name.into(),
+            points: pts,
+        });
+    }
+    let (v_lo, v_hi) = speeds_m_s
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+            (l.min(x), h.max(x))
+        });
+    let floor = |rho_of_v: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
+        (0..=n)
+            .filter_map(|k| {
+                let v = v_lo + (v_hi - v_lo) * k as f64 / n as f64;
+                altitude_from_density(rho_of_v(v)).ok().map(|h| (v, h))
+            })
+            .collect()
+    };
+    out.push(Boundary {
+        name: "dynamic_pressure".into(),
+        points: floor(&|v| 2.0 * opts.q_max_pa / (v * v)),
+    });
+    let heat = veh.heating;
+    out.push(Boundary {
+        name: "heating".into(),
+        points: floor(&|v| heat.density_for_rate(opts.heating_max_w_m2, v)),
+    });
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cases::PaperEquations;
+    use crate::eom::VehicleOptions;
+
+    fn veh(m: &PaperEquations) -> Vehicle6Dof {
+        Vehicle6Dof::from_model(m, &VehicleOptions::default()).unwrap()
+    }
+
+    #[test]
+    fn table6_points_by_reading() {
+        // Reading B: P1, P2 inside; P3 outside (no equilibrium). K_De −0.0063557: all inside.
+        let o = CorridorOptions::default();
+        let m = PaperEquations::default();
+        let v = veh(&m);
+        assert!(corridor_point(&v, &m, 1788.2, 24_400.0, &o).unwrap().inside);
+        assert!(corridor_point(&v, &m, 1812.7, 24_400.0, &o).unwrap().inside);
+        let p3 = corridor_point(&v, &m, 1963.8, 30_500.0, &o).unwrap();
+        assert!(!p3.inside);
+        assert_eq!(
+            p3.violated(),
+            vec!["equilibrium", "elevator", "throttle", "alpha"]
+        );
+        let m2 = PaperEquations::reading_b_negative_kde();
+        for (s, h) in [(1788.2, 24_400.0), (1812.7, 24_400.0), (1963.8, 30_500.0)] {
+            assert!(
+                corridor_point(&veh(&m2), &m2, s, h, &o).unwrap().inside,
+                "{s} {h}"
+            );
+        }
+    }
+
+    #[test]
+    fn ceiling_and_q_floor_match_reference_bands() {
+        // paper-model.md §6 bands at 1800 m/s: q floor 22.94 km, ceiling (B) 25.75 km on a 0.25 km grid.
+        let m = PaperEquations::default();
+        let v = veh(&m);
+        let alts: Vec<f64> = (0..=24).map(|k| 21_000.0 + 250.0 * k as f64).collect();
+        let cells = corridor(&v, &m, &[1800.0], &alts, &CorridorOptions::default()).unwrap();
+        let inside: Vec<f64> = cells
+            .iter()
+            .filter(|c| c.inside)
+            .map(|c| c.altitude_m)
+            .collect();
+        assert_eq!(*inside.last().unwrap(), 25_750.0);
+        // First inside cell is the first grid altitude above the 22.94 km q floor.
+        assert_eq!(inside[0], 23_000.0);
+        let b = boundaries(
+            &v,
+            &m,
+            &cells,
+            &[1800.0],
+            &alts,
+            &CorridorOptions::default(),
+        );
+        let q = b.iter().find(|b| b.name == "dynamic_pressure").unwrap();
+        assert!((q.points[0].1 / 1000.0 - 22.94).abs() < 0.01);
+        let eq = b.iter().find(|b| b.name == "equilibrium").unwrap();
+        assert_eq!(eq.points.len(), 1);
+        assert!(eq.points[0].1 > 25_750.0 && eq.points[0].1 < 26_000.0);
+    }
+
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn grid_order_and_determinism() {
+        let m = PaperEquations::default();
+        let v = veh(&m);
+        let speeds = [1600.0, 1800.0, 2000.0];
+        let alts = [23_000.0, 24_000.0, 25_000.0];
+        let a = corridor(&v, &m, &speeds, &alts, &CorridorOptions::default()).unwrap();
+        assert_eq!(a.len(), 9);
+        assert_eq!((a[1].speed_m_s, a[1].altitude_m), (1600.0, 24_000.0));
+        assert_eq!((a[3].speed_m_s, a[3].altitude_m), (1800.0, 23_000.0));
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let b =
+            pool.install(|| corridor(&v, &m, &speeds, &alts, &CorridorOptions::default()).unwrap());
+        for (x, y) in a.iter().zip(b.iter()) {
+            let bits = |c: &CorridorCell| {
+                c.trim
+                    .root
+                    .map(|r| (r.alpha_rad.to_bits(), r.de_rad.to_bits(), r.phi.to_bits()))
+            };
+            assert_eq!(bits(x), bits(y));
+            assert_eq!(x.holds, y.holds);
+        }
+    }
+}
