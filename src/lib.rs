@@ -11,6 +11,10 @@
 //! | [`scramjet`] | `ahv-scramjet` | inlet, combustor, nozzle, engine tables |
 //! | [`fit`] | `ahv-fit` | term-structured least squares, model files |
 //! | [`dynamics`] | `ahv-dynamics` | 6-DOF, trim, corridor, linearization, MCAP |
+//!
+//! [`config`] holds the whole-file configuration (one TOML document, a section per crate).
+
+pub mod config;
 
 pub use ahv_aero as aero;
 pub use ahv_dynamics as dynamics;

@@ -1,0 +1,94 @@
+//! The whole-file configuration: one TOML document with a section per crate.
+//!
+//! `[vehicle]` ([`ahv_geometry::VehicleConfig`]) is the vehicle of the paper's Tables 1–2 and
+//! the documented open choices; the aero and engine sections join here as their crates add them.
+//! Parse, don't validate: [`Config::from_toml_str`] gives the raw form (user units), and
+//! [`Config::validate`] the validated one ([`ValidConfig`]) or every problem at once.
+
+use serde::{Deserialize, Serialize};
+
+pub use ahv_geometry::error::Problem;
+use ahv_geometry::{Vehicle, VehicleConfig};
+
+/// Errors of the whole-file configuration.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// Not TOML, an unknown key or section, or a wrong type (the message names the key and line).
+    #[error("configuration TOML: {0}")]
+    Toml(String),
+    /// Values out of range or inconsistent: every problem found.
+    #[error("invalid configuration ({} problem(s)):\n{}", .0.len(), .0.iter().map(|p| format!("  {p}")).collect::<Vec<_>>().join("\n"))]
+    Invalid(Vec<Problem>),
+}
+
+/// The raw whole-file configuration.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// The vehicle (geometry, mass, reference quantities, mesh resolution).
+    pub vehicle: VehicleConfig,
+}
+
+/// The validated whole-file configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidConfig {
+    /// The validated vehicle.
+    pub vehicle: Vehicle,
+}
+
+impl Config {
+    /// Parses a TOML document. Omitted keys take their defaults.
+    pub fn from_toml_str(text: &str) -> Result<Config, Error> {
+        toml::from_str(text).map_err(|e| Error::Toml(e.to_string()))
+    }
+
+    /// Validates every section, collecting every problem.
+    pub fn validate(self) -> Result<ValidConfig, Error> {
+        let mut problems = Vec::new();
+        let vehicle = match Vehicle::try_from(self.vehicle) {
+            Ok(v) => Some(v),
+            Err(ahv_geometry::Error::Invalid(p)) => {
+                problems.extend(p);
+                None
+            }
+            Err(e) => return Err(Error::Toml(e.to_string())),
+        };
+        match vehicle {
+            Some(vehicle) if problems.is_empty() => Ok(ValidConfig { vehicle }),
+            _ => Err(Error::Invalid(problems)),
+        }
+    }
+}
+
+/// The commented default configuration file, composed of each crate's commented section.
+pub fn default_toml() -> String {
+    ahv_geometry::default_toml()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_file_parses_to_default_and_validates() {
+        let c = Config::from_toml_str(&default_toml()).unwrap();
+        assert_eq!(c, Config::default());
+        assert_eq!(c.validate().unwrap().vehicle, Vehicle::default());
+    }
+
+    #[test]
+    fn unknown_section_and_problems() {
+        assert!(matches!(
+            Config::from_toml_str("[vehicel]\n"),
+            Err(Error::Toml(_))
+        ));
+        let c = Config::from_toml_str("[vehicle]\nl_body_m = -4.27\n[vehicle.wing]\nspan_m = 0\n")
+            .unwrap();
+        let Err(Error::Invalid(p)) = c.validate() else {
+            panic!("invalid config accepted")
+        };
+        assert!(p.iter().any(|p| p.field == "vehicle.l_body_m"));
+        assert!(p.iter().any(|p| p.field == "vehicle.wing.span_m"));
+    }
+}
