@@ -1,17 +1,399 @@
-//! `ahv engine point | sweep` (issue 4).
+//! `ahv engine point | sweep | plot` (issue 4): the scramjet model of `ahv-scramjet`.
 
-use anyhow::{Result, bail};
-use clap::Subcommand;
+use crate::plot::{Panel, Series, panels_svg};
+use crate::util::{
+    atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, progress_bar,
+    thread_pool,
+};
+use ahv::scramjet::{
+    Engine, EngineConfig, EngineGeometry, EngineStatus, FlightState, SweepAxes, SweepRow,
+};
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
 
 /// `ahv engine` subcommands.
 #[derive(Subcommand)]
 pub(crate) enum EngineCommand {
     /// One operating point with its station list.
-    Point,
-    /// A tensor-grid sweep into CSV.
-    Sweep,
+    ///
+    /// The chain: forebody ramps (oblique shocks) as the inlet, cowl-lip capture, isolator,
+    /// quasi-1-D combustor (Rayleigh by default), internal nozzle to the cowl end, afterbody as
+    /// the external nozzle (Prandtl-Meyer by default). Prints the status (`ok`, `choked`,
+    /// `unstarted`, `no_ignition`, `out_of_range`), the stations `freestream`, `ramp1`, `ramp2`,
+    /// `combustor_inlet`, `combustor_exit`, `nozzle_exit`, `afterbody` (each with `mach`, `p_pa`,
+    /// `t_k`, ...), mass flows, thrusts, Isp and the coefficient parts of Eqs. 8-13.
+    ///
+    /// Example: ahv engine point --mach 6 --alpha 0 --altitude-km 30 --phi 0.3 --json
+    Point(PointArgs),
+    /// A tensor-grid sweep into CSV (the engine table for the fits of Eqs. 8-13).
+    ///
+    /// Rows are nested mach, alpha, beta, altitude, phi (mach outermost); the header starts with
+    /// mach,alpha_deg,beta_deg,altitude_km,phi,c_thrust_c,c_thrust_n,c_lift_e,c_drag_e,c_pitch_e,
+    /// fuel_flow_kg_s,status and continues with thrust_uninstalled_n, thrust_afterbody_n,
+    /// thrust_n, isp_s, air_mass_flow_kg_s, dynamic_pressure_pa, phi_choke. Values that a status
+    /// leaves undefined are empty cells; fit only the rows with status `ok`. Output is identical
+    /// for any --threads.
+    ///
+    /// Example: ahv engine sweep --mach 5:7:0.5 --alpha -2:10:2 --altitude-km 25:35:5 --phi 0:1:0.1 --out engine.csv
+    Sweep(SweepArgs),
+    /// SVG like the paper's Fig. 6: thrust, fuel flow and Isp against δT at Mach 5, 6, 7.
+    ///
+    /// Points that choke are left out of the curves.
+    ///
+    /// Example: ahv engine plot --out fig6.svg
+    Plot(PlotArgs),
 }
 
-pub(crate) fn run(_cmd: EngineCommand) -> Result<()> {
-    bail!("`ahv engine` is not built yet (issue 4)")
+/// Options shared by every engine subcommand.
+#[derive(Args)]
+pub(crate) struct ConfigArg {
+    /// Vehicle TOML; its `[engine]` section configures the model (see `ahv config default`).
+    /// Without it: the paper's vehicle with hydrogen fuel, Rayleigh combustor, Prandtl-Meyer afterbody.
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+}
+
+/// Arguments of `ahv engine point`.
+#[derive(Args)]
+pub(crate) struct PointArgs {
+    /// Free-stream Mach number (the engine sees Mach·cos(beta)).
+    #[arg(long)]
+    mach: f64,
+    /// Angle of attack [deg].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    alpha: f64,
+    /// Sideslip [deg].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    beta: f64,
+    /// Geometric altitude [km] (US76, 0 to 86).
+    #[arg(long = "altitude-km", allow_hyphen_values = true)]
+    altitude_km: f64,
+    /// Fuel equivalence ratio δT (0 = engine off).
+    #[arg(long, allow_hyphen_values = true)]
+    phi: f64,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    config: ConfigArg,
+}
+
+/// Arguments of `ahv engine sweep`.
+#[derive(Args)]
+pub(crate) struct SweepArgs {
+    /// Mach axis: START:STOP:STEP, a value, or a comma list (Table 3: 5:7:0.25).
+    #[arg(long, allow_hyphen_values = true)]
+    mach: Option<String>,
+    /// Angle-of-attack axis [deg] (Table 3: -2:10:1).
+    #[arg(long, allow_hyphen_values = true)]
+    alpha: Option<String>,
+    /// Sideslip axis [deg] (Table 3: -6:6:1; default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    beta: Option<String>,
+    /// Altitude axis [km] (Table 3: 25:35:2.5).
+    #[arg(long = "altitude-km", allow_hyphen_values = true)]
+    altitude_km: Option<String>,
+    /// Equivalence-ratio axis (assumed 0:1:0.1; the paper prints no δT range).
+    #[arg(long, allow_hyphen_values = true)]
+    phi: Option<String>,
+    /// `paper`: the ranges of Table 3 at the steps above (9 x 13 x 13 x 5 x 11 = 83 655 rows);
+    /// explicit axes override it.
+    #[arg(long)]
+    preset: Option<String>,
+    /// Output CSV (written atomically).
+    #[arg(long)]
+    out: PathBuf,
+    /// Worker threads (default: all cores); the output is identical for any value.
+    #[arg(long)]
+    threads: Option<usize>,
+    #[command(flatten)]
+    config: ConfigArg,
+}
+
+/// Arguments of `ahv engine plot`.
+#[derive(Args)]
+pub(crate) struct PlotArgs {
+    /// Output SVG (written atomically).
+    #[arg(long)]
+    out: PathBuf,
+    /// Mach numbers of the curves.
+    #[arg(long, default_value = "5,6,7")]
+    mach: String,
+    /// Altitude [km].
+    #[arg(long = "altitude-km", default_value_t = 30.0)]
+    altitude_km: f64,
+    /// Angle of attack [deg].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    alpha: f64,
+    /// δT axis.
+    #[arg(long, default_value = "0:1:0.02")]
+    phi: String,
+    #[command(flatten)]
+    config: ConfigArg,
+}
+
+/// Reads the `[engine]` section of a vehicle TOML (other sections belong to other areas).
+fn load_engine(cfg: &ConfigArg) -> Result<Engine> {
+    let config = match &cfg.config {
+        None => EngineConfig::default(),
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            let value: toml::Table = toml::from_str(&text)
+                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
+            match value.get("engine") {
+                None => EngineConfig::default(),
+                Some(section) => section
+                    .clone()
+                    .try_into()
+                    .map_err(|e| input_error(format!("{}: [engine]: {e}", path.display())))?,
+            }
+        }
+    };
+    Engine::new(EngineGeometry::default(), config).map_err(|e| input_error(e.to_string()))
+}
+
+fn state(mach: f64, alpha_deg: f64, beta_deg: f64, altitude_km: f64, phi: f64) -> FlightState {
+    FlightState {
+        mach,
+        alpha_rad: alpha_deg.to_radians(),
+        beta_rad: beta_deg.to_radians(),
+        altitude_m: altitude_km * 1e3,
+        phi,
+    }
+}
+
+fn point(a: PointArgs) -> Result<()> {
+    let engine = load_engine(&a.config)?;
+    let p = engine
+        .point(&state(a.mach, a.alpha, a.beta, a.altitude_km, a.phi))
+        .map_err(|e| input_error(e.to_string()))?;
+    if a.json {
+        let mut v = serde_json::to_value(&p)?;
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert("mach".into(), a.mach.into());
+            obj.insert("alpha_deg".into(), a.alpha.into());
+            obj.insert("beta_deg".into(), a.beta.into());
+            obj.insert("altitude_km".into(), a.altitude_km.into());
+            obj.insert("phi".into(), a.phi.into());
+        }
+        return print_json(&v);
+    }
+    let mut t = format!(
+        "engine point: mach {} alpha {} deg beta {} deg altitude {} km phi {}\nstatus: {}\n\n{:<16} {:>9} {:>12} {:>9} {:>10}\n",
+        a.mach,
+        a.alpha,
+        a.beta,
+        a.altitude_km,
+        a.phi,
+        p.status.as_str(),
+        "station",
+        "mach",
+        "p_pa",
+        "t_k",
+        "mdot_kg_s"
+    );
+    for s in &p.stations {
+        t += &format!(
+            "{:<16} {:>9.4} {:>12.1} {:>9.2} {:>10.4}\n",
+            s.name, s.mach, s.p_pa, s.t_k, s.mass_flow_kg_s
+        );
+    }
+    let row = |name: &str, v: Option<f64>| {
+        format!(
+            "{name:<24} {}\n",
+            v.map_or("-".to_string(), |x| format!("{x:.6}"))
+        )
+    };
+    t += "\n";
+    t += &row("air_mass_flow_kg_s", p.air_mass_flow_kg_s);
+    t += &row("fuel_flow_kg_s", p.fuel_flow_kg_s);
+    t += &row("phi_choke", p.phi_choke);
+    t += &row("thrust_uninstalled_n", p.thrust_uninstalled_n);
+    t += &row("thrust_afterbody_n", p.thrust_afterbody_n);
+    t += &row("thrust_n", p.thrust_n);
+    t += &row("isp_s", p.isp_s);
+    t += &row("c_thrust_c", p.c_thrust_c);
+    t += &row("c_thrust_n", p.c_thrust_n);
+    t += &row("c_lift_e", p.c_lift_e);
+    t += &row("c_drag_e", p.c_drag_e);
+    t += &row("c_pitch_e", p.c_pitch_e);
+    print_text(&t)
+}
+
+/// The contract header plus the extra columns.
+pub(crate) const SWEEP_HEADER: &str = "mach,alpha_deg,beta_deg,altitude_km,phi,c_thrust_c,c_thrust_n,c_lift_e,c_drag_e,c_pitch_e,fuel_flow_kg_s,status,thrust_uninstalled_n,thrust_afterbody_n,thrust_n,isp_s,air_mass_flow_kg_s,dynamic_pressure_pa,phi_choke";
+
+fn sweep(a: SweepArgs) -> Result<()> {
+    let paper = match a.preset.as_deref() {
+        None => false,
+        Some("paper") => true,
+        Some(other) => {
+            return Err(input_error(format!(
+                "--preset {other:?}: the only preset is \"paper\""
+            )));
+        }
+    };
+    let axis = |name: &str,
+                given: &Option<String>,
+                paper_default: &str,
+                plain_default: Option<&str>|
+     -> Result<Vec<f64>> {
+        match (given, paper, plain_default) {
+            (Some(t), _, _) => parse_range(name, t),
+            (None, true, _) => parse_range(name, paper_default),
+            (None, false, Some(d)) => parse_range(name, d),
+            (None, false, None) => Err(input_error(format!(
+                "--{name} is required (or use --preset paper)"
+            ))),
+        }
+    };
+    let mach = axis("mach", &a.mach, "5:7:0.25", None)?;
+    let alpha = axis("alpha", &a.alpha, "-2:10:1", Some("0"))?;
+    let beta = axis("beta", &a.beta, "-6:6:1", Some("0"))?;
+    let alt = axis("altitude-km", &a.altitude_km, "25:35:2.5", None)?;
+    let phi = axis("phi", &a.phi, "0:1:0.1", None)?;
+    let engine = load_engine(&a.config)?;
+    let axes = SweepAxes {
+        mach: mach.clone(),
+        alpha_rad: alpha.iter().map(|d| d.to_radians()).collect(),
+        beta_rad: beta.iter().map(|d| d.to_radians()).collect(),
+        altitude_m: alt.iter().map(|h| h * 1e3).collect(),
+        phi: phi.clone(),
+    };
+    let n = axes.len();
+    let pool = thread_pool(a.threads)?;
+    let pb = progress_bar(n as u64, "engine");
+    // Chunks in row order keep the progress bar moving; each chunk is an order-preserving collect.
+    let chunk = 4096;
+    let mut rows: Vec<SweepRow> = Vec::with_capacity(n);
+    for start in (0..n).step_by(chunk) {
+        let end = (start + chunk).min(n);
+        let part: Result<Vec<SweepRow>> = pool.install(|| {
+            use rayon::prelude::*;
+            (start..end)
+                .into_par_iter()
+                .map(|k| {
+                    let s = axes.state(k);
+                    engine
+                        .point(&s)
+                        .map(|p| SweepRow::from_point(s, &p))
+                        .map_err(|e| input_error(e.to_string()))
+                })
+                .collect()
+        });
+        rows.extend(part?);
+        pb.set_position(end as u64);
+    }
+    pb.finish_and_clear();
+    let mut out = String::with_capacity(n * 200);
+    out += SWEEP_HEADER;
+    out += "\n";
+    for (k, r) in rows.iter().enumerate() {
+        // Inputs as given on the command line (degrees, km), from the index.
+        let s = axes.state(k);
+        let (ia, ib, ih) = index_of(&axes, k);
+        let cells = [
+            format!("{}", s.mach),
+            format!("{}", alpha[ia]),
+            format!("{}", beta[ib]),
+            format!("{}", alt[ih]),
+            format!("{}", s.phi),
+            fmt_opt(r.c_thrust_c),
+            fmt_opt(r.c_thrust_n),
+            fmt_opt(r.c_lift_e),
+            fmt_opt(r.c_drag_e),
+            fmt_opt(r.c_pitch_e),
+            fmt_opt(r.fuel_flow_kg_s),
+            r.status.as_str().to_string(),
+            fmt_opt(r.thrust_uninstalled_n),
+            fmt_opt(r.thrust_afterbody_n),
+            fmt_opt(r.thrust_n),
+            fmt_opt(r.isp_s),
+            fmt_opt(r.air_mass_flow_kg_s),
+            format!("{}", r.dynamic_pressure_pa),
+            fmt_opt(r.phi_choke),
+        ];
+        out += &cells.join(",");
+        out += "\n";
+    }
+    atomic_write(&a.out, out.as_bytes())
+}
+
+/// (alpha, beta, altitude) indices of row `k`.
+fn index_of(axes: &SweepAxes, k: usize) -> (usize, usize, usize) {
+    let i = k / axes.phi.len();
+    let ih = i % axes.altitude_m.len();
+    let i = i / axes.altitude_m.len();
+    let ib = i % axes.beta_rad.len();
+    let ia = (i / axes.beta_rad.len()) % axes.alpha_rad.len();
+    (ia, ib, ih)
+}
+
+fn plot(a: PlotArgs) -> Result<()> {
+    let engine = load_engine(&a.config)?;
+    let machs = parse_range("mach", &a.mach)?;
+    let phis = parse_range("phi", &a.phi)?;
+    let mut panels = vec![
+        Panel {
+            title: "Total thrust".into(),
+            x_label: "δT".into(),
+            y_label: "thrust [N]".into(),
+            series: vec![],
+        },
+        Panel {
+            title: "Fuel flow".into(),
+            x_label: "δT".into(),
+            y_label: "fuel flow [kg/s]".into(),
+            series: vec![],
+        },
+        Panel {
+            title: "Specific impulse".into(),
+            x_label: "δT".into(),
+            y_label: "Isp [s]".into(),
+            series: vec![],
+        },
+    ];
+    for &m in &machs {
+        let mut pts = [Vec::new(), Vec::new(), Vec::new()];
+        for &phi in &phis {
+            let p = engine
+                .point(&state(m, a.alpha, 0.0, a.altitude_km, phi))
+                .map_err(|e| input_error(e.to_string()))?;
+            if p.status != EngineStatus::Ok {
+                continue;
+            }
+            if let Some(t) = p.thrust_n {
+                pts[0].push((phi, t));
+            }
+            if let Some(f) = p.fuel_flow_kg_s {
+                pts[1].push((phi, f));
+            }
+            if let Some(i) = p.isp_s {
+                pts[2].push((phi, i));
+            }
+        }
+        for (panel, points) in panels.iter_mut().zip(pts) {
+            panel.series.push(Series {
+                label: format!("Ma {m}"),
+                points,
+                markers: false,
+            });
+        }
+    }
+    let title = format!(
+        "Scramjet at {} km, α {}° (cf. paper Fig. 6; choked points left out)",
+        a.altitude_km, a.alpha
+    );
+    let svg = panels_svg(&title, &panels, 3, 420, 340)?;
+    atomic_write(&a.out, svg.as_bytes())
+}
+
+pub(crate) fn run(cmd: EngineCommand) -> Result<()> {
+    match cmd {
+        EngineCommand::Point(a) => point(a),
+        EngineCommand::Sweep(a) => sweep(a),
+        EngineCommand::Plot(a) => plot(a),
+    }
 }

@@ -595,7 +595,7 @@ impl Engine {
         out.c_thrust_c = Some(t_c / qs);
         out.c_thrust_n = Some(t_n / qs);
         out.c_lift_e = Some(c_n * st.alpha_rad.cos());
-        out.c_drag_e = Some(c_n * st.alpha_rad.sin());
+        out.c_drag_e = Some(c_n * st.alpha_rad.sin() + 0.0); // + 0.0: no "-0" in tables
         out.c_pitch_e = Some((m_ab + m_c) / (qs * geo.c_m));
         out.stations = stations;
         Ok(out)
