@@ -23,6 +23,7 @@
 //! assert_eq!(o.c_lift, o.c_lift_a + o.c_lift_e);
 //! ```
 
+pub mod constrained;
 pub mod error;
 pub mod lstsq;
 pub mod model;
