@@ -18,6 +18,9 @@
 //! zeros come out as |x| ≲ 1e-9 and are snapped to 0 below [`LASSO_ZERO`] of the largest scaled
 //! coefficient.
 
+// Index loops mirror the matrix formulas (rows of R, columns of the design) more clearly here.
+#![allow(clippy::needless_range_loop)]
+
 use crate::error::{Error, Result};
 use crate::lstsq::{Design, FitOptions, FitStats, least_squares, qr_reduce, stats};
 use crate::terms::TermList;
@@ -414,10 +417,7 @@ mod tests {
         let mut r = rng(seed);
         let mut d = Vec::with_capacity(m * n);
         for _ in 0..m {
-            d.push(1.0);
-            for _ in 1..n {
-                d.push(2.0 * r() - 1.0);
-            }
+            d.extend((0..n).map(|j| if j == 0 { 1.0 } else { 2.0 * r() - 1.0 }));
         }
         let a = Design::new(m, n, d).unwrap();
         let b: Vec<f64> = a

@@ -25,6 +25,7 @@
 
 pub mod constrained;
 pub mod error;
+pub mod fitset;
 pub mod lstsq;
 pub mod model;
 pub mod paper;

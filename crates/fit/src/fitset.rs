@@ -1,0 +1,543 @@
+//! The twelve fits of Eqs. 2–13 as data (`data/fits.toml`), tables of columns, fitting a whole
+//! set into a [`Model`], and the Markdown report with a Table 5-style RE table.
+
+use crate::error::{Error, Result};
+use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
+use crate::model::{
+    COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, VARIABLES, Validity, VehicleData,
+};
+use crate::paper::TABLE5_RE_PERCENT;
+use crate::terms::TermList;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// The built-in term-list file (reading B structures of paper-model.md §4).
+pub const BUILTIN_FITS_TOML: &str = include_str!("../data/fits.toml");
+
+/// Which table a fit reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TableKind {
+    /// The aerodynamic table (`ahv aero sweep`).
+    Aero,
+    /// The engine table (`ahv engine sweep`, status `ok` rows).
+    Engine,
+}
+
+/// One fit: a model coefficient, its data column and its terms.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitSpec {
+    /// Model coefficient name (one of [`COEFFICIENTS`]).
+    pub name: String,
+    /// The paper's equation (for reports).
+    #[serde(default)]
+    pub equation: String,
+    /// Which table.
+    pub table: TableKind,
+    /// The column fitted.
+    pub target: String,
+    /// Terms over [`VARIABLES`].
+    pub terms: Vec<String>,
+}
+
+/// The twelve fits.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitSet {
+    /// One per coefficient of [`COEFFICIENTS`], any order.
+    pub fit: Vec<FitSpec>,
+}
+
+impl FitSet {
+    /// The built-in set (`data/fits.toml`).
+    pub fn builtin() -> FitSet {
+        // The built-in file is checked by a unit test.
+        FitSet::from_toml_str(BUILTIN_FITS_TOML).expect("the built-in fits.toml is valid")
+    }
+
+    /// Parses and checks a term-list file: every coefficient exactly once, terms that parse
+    /// over [`VARIABLES`].
+    pub fn from_toml_str(text: &str) -> Result<FitSet> {
+        let set: FitSet = toml::from_str(text)?;
+        for name in COEFFICIENTS {
+            let n = set.fit.iter().filter(|f| f.name == name).count();
+            if n != 1 {
+                return Err(Error::invalid(
+                    format!("fits file: fits named {name:?}"),
+                    n,
+                    "exactly one",
+                ));
+            }
+        }
+        for f in &set.fit {
+            if !COEFFICIENTS.contains(&f.name.as_str()) {
+                return Err(Error::invalid(
+                    "fits file: fit name",
+                    format!("{:?}", f.name),
+                    format!("one of {}", COEFFICIENTS.join(", ")),
+                ));
+            }
+            TermList::from_strings(&f.terms, &VARIABLES)?;
+        }
+        Ok(set)
+    }
+
+    /// The fit of one coefficient.
+    pub fn get(&self, name: &str) -> Option<&FitSpec> {
+        self.fit.iter().find(|f| f.name == name)
+    }
+}
+
+/// A table of named numeric columns of equal length.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Table {
+    columns: BTreeMap<String, Vec<f64>>,
+    rows: usize,
+}
+
+impl Table {
+    /// A table from columns; every column must have the same length and finite values.
+    pub fn new(columns: BTreeMap<String, Vec<f64>>) -> Result<Table> {
+        let rows = columns.values().next().map_or(0, |c| c.len());
+        for (n, c) in &columns {
+            if c.len() != rows {
+                return Err(Error::invalid(
+                    format!("column {n:?} length"),
+                    c.len(),
+                    format!("the same as the others ({rows})"),
+                ));
+            }
+            if let Some(k) = c.iter().position(|v| !v.is_finite()) {
+                return Err(Error::invalid(
+                    format!("column {n:?} row {}", k + 1),
+                    c[k],
+                    "a finite number",
+                ));
+            }
+        }
+        Ok(Table { columns, rows })
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// A column by name.
+    pub fn column(&self, name: &str) -> Result<&[f64]> {
+        self.columns.get(name).map(|c| c.as_slice()).ok_or_else(|| {
+            Error::invalid(
+                "column",
+                format!("{name:?}"),
+                format!(
+                    "one of the table's columns ({})",
+                    self.columns.keys().cloned().collect::<Vec<_>>().join(", ")
+                ),
+            )
+        })
+    }
+
+    /// Column names in order.
+    pub fn names(&self) -> Vec<&str> {
+        self.columns.keys().map(String::as_str).collect()
+    }
+
+    /// The design of `terms` (compiled against any names: those must be columns).
+    pub fn design(&self, terms: &TermList) -> Result<Design> {
+        let cols = terms
+            .names()
+            .iter()
+            .map(|n| self.column(n))
+            .collect::<Result<Vec<_>>>()?;
+        let (rows, data) = terms.design_row_major(&cols)?;
+        // An all-constant term list over no column has zero-length columns: use the row count.
+        if terms.names().is_empty() && self.rows > 0 {
+            let mut row = vec![0.0; terms.len()];
+            terms.eval_into(&[], &mut row);
+            let data = row.repeat(self.rows);
+            return Design::new(self.rows, terms.len(), data);
+        }
+        Design::new(rows, terms.len(), data)
+    }
+}
+
+/// Fits column `target` of `table` on `terms` (the generic `ahv fit --data --target --terms`).
+/// `terms` are parsed against the table's column names.
+pub fn fit_table(
+    table: &Table,
+    target: &str,
+    terms: &str,
+    opts: &FitOptions,
+) -> Result<(TermList, LeastSquares)> {
+    let names = table.names();
+    let list = TermList::parse_with(terms, &names)?;
+    let design = table.design(&list)?;
+    let y = table.column(target)?;
+    let fit = least_squares(&design, y, opts)?;
+    Ok((list, fit))
+}
+
+/// One of the twelve fits, done.
+#[derive(Clone, Debug)]
+pub struct FitOutcome {
+    /// The spec it came from.
+    pub spec: FitSpec,
+    /// The least-squares result (coefficients, statistics, predictions).
+    pub result: LeastSquares,
+    /// The data fitted (the target column).
+    pub data: Vec<f64>,
+}
+
+/// The result of fitting a whole set.
+#[derive(Clone, Debug)]
+pub struct FitAll {
+    /// The model file.
+    pub model: Model,
+    /// The twelve fits in [`COEFFICIENTS`] order.
+    pub fits: Vec<FitOutcome>,
+}
+
+fn range_of(c: &[f64]) -> Option<Interval> {
+    let lo = c.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = c.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    (lo <= hi).then(|| Interval::new(lo, hi))
+}
+
+/// Fits every coefficient of `set` on its table and builds the model (`source = "fit"`).
+/// The validity is, per variable, the range covered by every table that has that column
+/// (the intersection where both have it).
+pub fn fit_all(
+    aero: &Table,
+    engine: &Table,
+    set: &FitSet,
+    vehicle: VehicleData,
+    opts: &FitOptions,
+) -> Result<FitAll> {
+    let mut outcomes = Vec::with_capacity(12);
+    let mut models = Vec::with_capacity(12);
+    for name in COEFFICIENTS {
+        let spec = set
+            .get(name)
+            .ok_or_else(|| Error::invalid("fits", name, "a fit for every coefficient"))?
+            .clone();
+        let (table, which) = match spec.table {
+            TableKind::Aero => (aero, "aero"),
+            TableKind::Engine => (engine, "engine"),
+        };
+        if table.rows() == 0 {
+            return Err(Error::invalid(
+                format!("{which} table (for {name})"),
+                "0 rows",
+                "at least one data row",
+            ));
+        }
+        let list = TermList::from_strings(&spec.terms, &VARIABLES)?;
+        for t in list.terms() {
+            for v in t.variables() {
+                if table.column(&v).is_err() {
+                    return Err(Error::invalid(
+                        format!("fit {name}, term {:?}", t.text),
+                        format!("variable {v:?}"),
+                        format!("a column of the {which} table"),
+                    ));
+                }
+            }
+        }
+        // Columns in VARIABLES order; variables the table lacks are unused by these terms.
+        let zeros = vec![0.0; table.rows()];
+        let cols: Vec<&[f64]> = VARIABLES
+            .iter()
+            .map(|v| table.column(v).unwrap_or(&zeros))
+            .collect();
+        let (rows, data) = list.design_row_major(&cols)?;
+        let design = Design::new(rows, list.len(), data)?;
+        let y = table.column(&spec.target).map_err(|_| {
+            Error::invalid(
+                format!("fit {name}: target column"),
+                format!("{:?}", spec.target),
+                format!("a column of the {which} table"),
+            )
+        })?;
+        let result = least_squares(&design, y, opts)?;
+        let mut cm = CoefficientModel::new(
+            spec.terms.clone(),
+            result.coefficients.clone(),
+            result.stats.re_percent,
+        );
+        cm.max_abs_error = Some(result.stats.max_abs_error);
+        cm.r2 = result.stats.r2;
+        cm.cv_re_percent = result.stats.cv_re_percent;
+        cm.condition_number = result.condition_number;
+        cm.rows = Some(rows);
+        models.push(cm);
+        outcomes.push(FitOutcome {
+            spec,
+            data: y.to_vec(),
+            result,
+        });
+    }
+    let arr: [CoefficientModel; 12] = models
+        .try_into()
+        .map_err(|_| Error::Numerical("twelve fits expected".into()))?;
+    let mut validity = Validity::default();
+    for (i, v) in VARIABLES.iter().enumerate() {
+        let mut r: Option<Interval> = None;
+        for t in [aero, engine] {
+            if let Some(x) = t.column(v).ok().and_then(range_of) {
+                r = Some(match r {
+                    None => x,
+                    Some(p) => Interval::new(p.min.max(x.min), p.max.min(x.max)),
+                });
+            }
+        }
+        validity.set(i, r);
+    }
+    let mut model = Model::new("fit", vehicle, validity, Coefficients::from_array(arr))?;
+    model.warnings = outcomes
+        .iter()
+        .flat_map(|o| {
+            o.result
+                .warnings
+                .iter()
+                .map(move |w| format!("{}: {w}", o.spec.name))
+        })
+        .collect();
+    model.description = format!(
+        "least-squares fits of Eqs. 2-13 on {} aero rows and {} engine rows",
+        aero.rows(),
+        engine.rows()
+    );
+    Ok(FitAll {
+        model,
+        fits: outcomes,
+    })
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    match v {
+        Some(x) => format!("{x:.digits$}"),
+        None => "–".to_string(),
+    }
+}
+
+/// The Markdown report: a Table 5-style RE table beside the paper's values, then per fit its
+/// terms and coefficients. `figures` are (coefficient, file name) pairs of predicted-vs-data plots.
+pub fn report_markdown(all: &FitAll, inputs: &str, figures: &[(String, String)]) -> String {
+    let mut s = String::new();
+    s.push_str("# Fits of Eqs. 2-13\n\n");
+    s.push_str(&format!("Data: {inputs}.\n\n"));
+    s.push_str(
+        "RE is Eq. 1 of the paper, RE = ||u - u_fit||_2 / ||u||_2 x 100 %, on the fitted rows; \
+         CV RE is the 5-fold cross-validated RE when computed.\n\n",
+    );
+    s.push_str("| coefficient | equation | rows | terms | RE % | paper Table 5 RE % | CV RE % | max abs error | R² | condition number |\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (k, o) in all.fits.iter().enumerate() {
+        let st = &o.result.stats;
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {:.2} | {} | {} | {} | {} |\n",
+            o.spec.name,
+            o.spec.equation,
+            st.rows,
+            o.spec.terms.len(),
+            opt(st.re_percent, 2),
+            TABLE5_RE_PERCENT[k],
+            opt(st.cv_re_percent, 2),
+            format_args!("{:.3e}", st.max_abs_error),
+            opt(st.r2, 5),
+            o.result
+                .condition_number
+                .map_or("∞ (rank-deficient)".to_string(), |c| format!("{c:.3e}")),
+        ));
+    }
+    if !all.model.warnings.is_empty() {
+        s.push_str("\n## Warnings\n\n");
+        for w in &all.model.warnings {
+            s.push_str(&format!("- {w}\n"));
+        }
+    }
+    s.push_str("\n## Coefficients\n\n");
+    for o in &all.fits {
+        s.push_str(&format!(
+            "### {} ({}, column `{}`)\n\n| term | value |\n|---|---|\n",
+            o.spec.name, o.spec.equation, o.spec.target
+        ));
+        for (t, v) in o.spec.terms.iter().zip(&o.result.coefficients) {
+            s.push_str(&format!("| `{t}` | {v} |\n"));
+        }
+        s.push('\n');
+    }
+    if !figures.is_empty() {
+        s.push_str("## Predicted vs data\n\n");
+        for (name, file) in figures {
+            s.push_str(&format!("![{name}]({file})\n\n"));
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelInputs;
+    use crate::paper::Readings;
+
+    #[test]
+    fn builtin_set_has_the_paper_structures() {
+        let set = FitSet::builtin();
+        let paper = Model::paper(&Readings::default());
+        for name in COEFFICIENTS {
+            assert_eq!(
+                set.get(name).unwrap().terms,
+                paper.coefficients().get(name).unwrap().terms,
+                "{name}"
+            );
+        }
+    }
+
+    #[test]
+    fn bad_sets_are_errors() {
+        let text = BUILTIN_FITS_TOML.replace("name = \"c_yaw\"", "name = \"c_lift_a\"");
+        assert!(FitSet::from_toml_str(&text).is_err());
+        let text = BUILTIN_FITS_TOML.replace("\"dr_deg^3\"", "\"dr_deg^\"");
+        let e = FitSet::from_toml_str(&text).unwrap_err();
+        assert!(e.to_string().contains("dr_deg^"), "{e}");
+        assert!(FitSet::from_toml_str("fit = 3").is_err());
+    }
+
+    /// Fitting the paper model's own values on a grid recovers the paper's coefficients (noise-free
+    /// data, the same term structures): relative 1e-9 (conditioning of the degree-scaled designs).
+    #[test]
+    fn recovers_the_paper_model_from_its_own_tables() {
+        let paper = Model::paper(&Readings::default());
+        let mut aero: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+        for mach in [5.0, 6.0, 7.0] {
+            for alpha in [-2.0, 2.0, 6.0, 10.0] {
+                for beta in [-4.0, 0.0, 4.0] {
+                    for de1 in [-10.0, 0.0, 15.0] {
+                        for de2 in [-20.0, 5.0] {
+                            for dr in [-10.0, -3.0, 5.0, 10.0] {
+                                let x = ModelInputs {
+                                    mach,
+                                    alpha_deg: alpha,
+                                    beta_deg: beta,
+                                    de1_deg: de1,
+                                    de2_deg: de2,
+                                    dr_deg: dr,
+                                    altitude_km: 30.0,
+                                    phi: 0.0,
+                                };
+                                let o = paper.eval(&x);
+                                for (k, v) in [
+                                    ("mach", mach),
+                                    ("alpha_deg", alpha),
+                                    ("beta_deg", beta),
+                                    ("de1_deg", de1),
+                                    ("de2_deg", de2),
+                                    ("dr_deg", dr),
+                                    ("c_lift", o.c_lift_a),
+                                    ("c_drag", o.c_drag_a),
+                                    ("c_side", o.c_side),
+                                    ("c_roll", o.c_roll),
+                                    ("c_pitch", o.c_pitch_a),
+                                    ("c_yaw", o.c_yaw),
+                                ] {
+                                    aero.entry(k.into()).or_default().push(v);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let mut engine: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+        for mach in [5.0, 5.5, 6.0, 6.5, 7.0] {
+            for alpha in [-2.0, 2.0, 6.0, 10.0] {
+                for beta in [-4.0, 0.0, 3.0] {
+                    for h in [25.0, 30.0, 35.0] {
+                        for phi in [0.0, 0.5, 1.0] {
+                            let x = ModelInputs {
+                                mach,
+                                alpha_deg: alpha,
+                                beta_deg: beta,
+                                altitude_km: h,
+                                phi,
+                                ..Default::default()
+                            };
+                            let o = paper.eval(&x);
+                            for (k, v) in [
+                                ("mach", mach),
+                                ("alpha_deg", alpha),
+                                ("beta_deg", beta),
+                                ("altitude_km", h),
+                                ("phi", phi),
+                                ("c_thrust_c", o.c_thrust_c),
+                                ("c_thrust_n", o.c_thrust_n),
+                                ("c_lift_e", o.c_lift_e),
+                                ("c_drag_e", o.c_drag_e),
+                                ("c_pitch_e", o.c_pitch_e),
+                                ("fuel_flow_kg_s", o.fuel_flow),
+                            ] {
+                                engine.entry(k.into()).or_default().push(v);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let all = fit_all(
+            &Table::new(aero).unwrap(),
+            &Table::new(engine).unwrap(),
+            &FitSet::builtin(),
+            VehicleData::paper(43.0),
+            &FitOptions {
+                folds: 3,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        for name in COEFFICIENTS {
+            let got = &all.model.coefficients().get(name).unwrap().values;
+            let want = &paper.coefficients().get(name).unwrap().values;
+            for (g, w) in got.iter().zip(want) {
+                assert!(
+                    (g - w).abs() <= 1e-9 * w.abs().max(1e-3),
+                    "{name}: {g} vs {w}"
+                );
+            }
+            let re = all
+                .model
+                .coefficients()
+                .get(name)
+                .unwrap()
+                .re_percent
+                .unwrap();
+            assert!(re < 1e-8, "{name}: RE {re}");
+        }
+        assert_eq!(all.model.validity.mach, Some(Interval::new(5.0, 7.0)));
+        assert_eq!(all.model.validity.beta_deg, Some(Interval::new(-4.0, 3.0)));
+        let md = report_markdown(&all, "test grid", &[]);
+        assert!(
+            md.contains("| c_lift_a | Eq. 2 |") && md.contains("| 4.91 |"),
+            "{md}"
+        );
+        // Model file round trip of a fitted model.
+        let back = Model::from_json_str(&all.model.to_json_string()).unwrap();
+        assert_eq!(back, all.model);
+    }
+
+    #[test]
+    fn generic_fit_of_a_table() {
+        let x: Vec<f64> = (0..20).map(|i| i as f64 * 0.5).collect();
+        let y: Vec<f64> = x.iter().map(|x| 1.0 + 2.0 * x - 0.25 * x * x).collect();
+        let t = Table::new(BTreeMap::from([("x".to_string(), x), ("y".to_string(), y)])).unwrap();
+        let (list, f) = fit_table(&t, "y", "1, x, x^2", &FitOptions::default()).unwrap();
+        assert_eq!(list.len(), 3);
+        for (g, w) in f.coefficients.iter().zip([1.0, 2.0, -0.25]) {
+            assert!((g - w).abs() < 1e-12);
+        }
+        assert!(fit_table(&t, "z", "1, x", &FitOptions::default()).is_err());
+        assert!(fit_table(&t, "y", "1, q", &FitOptions::default()).is_err());
+    }
+}
