@@ -23,7 +23,9 @@
 //! assert_eq!(o.c_lift, o.c_lift_a + o.c_lift_e);
 //! ```
 
+pub mod constrained;
 pub mod error;
+pub mod fitset;
 pub mod lstsq;
 pub mod model;
 pub mod paper;
