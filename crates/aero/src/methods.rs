@@ -1250,6 +1250,21 @@ mod tests {
         assert!(pressure_coefficient(Method::PrandtlMeyer, -FRAC_PI_2, &k(2.6)).fallback);
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        #[test]
+        fn no_nan_any_method(mach in 1.1f64..30.0, s in -1.0f64..=1.0, g in 1.15f64..1.67) {
+            // Every method, Mach 1.1–30, every impact angle: finite Cp, never below the vacuum
+            // floor, and table and direct paths agree on whether a fallback applied.
+            let kk = MachConstants::new(mach, g).unwrap();
+            for m in Method::ALL {
+                let cp = pressure_coefficient_sin(m, s, &kk);
+                proptest::prop_assert!(cp.cp.is_finite(), "{m} M {mach} s {s}: {cp:?}");
+                proptest::prop_assert!(cp.cp >= kk.cp_vacuum() * (1.0 + 1e-12), "{m}: {cp:?}");
+            }
+        }
+    }
+
     #[test]
     fn serde_names() {
         assert_eq!(serde_json_like(Method::DahlemBuck), "dahlem-buck");

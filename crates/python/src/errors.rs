@@ -5,9 +5,24 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 
-create_exception!(_ahv, AhvError, PyException, "Base class of every error raised by ahv.");
-create_exception!(_ahv, ConfigError, AhvError, "A vehicle configuration is invalid (field, value, allowed range).");
-create_exception!(_ahv, InputError, AhvError, "An argument or input file is invalid.");
+create_exception!(
+    _ahv,
+    AhvError,
+    PyException,
+    "Base class of every error raised by ahv."
+);
+create_exception!(
+    _ahv,
+    ConfigError,
+    AhvError,
+    "A vehicle configuration is invalid (field, value, allowed range)."
+);
+create_exception!(
+    _ahv,
+    InputError,
+    AhvError,
+    "An argument or input file is invalid."
+);
 
 /// Adds the exception classes to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -16,4 +31,14 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ConfigError", py.get_type::<ConfigError>())?;
     m.add("InputError", py.get_type::<InputError>())?;
     Ok(())
+}
+
+/// `ahv-gas` errors (bad input only) → `InputError`.
+pub(crate) fn gas_error(e: ahv::gas::Error) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// An unknown pressure-method name → `InputError`.
+pub(crate) fn method_error(e: ahv::aero::methods::UnknownMethod) -> PyErr {
+    InputError::new_err(e.to_string())
 }

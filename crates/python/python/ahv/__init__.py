@@ -8,4 +8,25 @@ with the same numbers as the ``ahv`` command line. Angles are in degrees at this
 from ahv._ahv import *  # noqa: F401,F403
 from ahv._ahv import AhvError, ConfigError, InputError, __version__
 
-__all__ = ["AhvError", "ConfigError", "InputError", "__version__"]
+__all__ = [
+    "AhvError",
+    "ConfigError",
+    "InputError",
+    "__version__",
+    # --- gas ---
+    "oblique_shock",
+    "oblique_theta_max_deg",
+    "normal_shock",
+    "isentropic_ratios",
+    "mach_from_area_ratio",
+    "prandtl_meyer_nu_deg",
+    "prandtl_meyer_mach",
+    "prandtl_meyer_expand",
+    "taylor_maccoll",
+    "cone_table_cp",
+    "rayleigh_heat_addition",
+    "rayleigh_ratios",
+    "pressure_methods",
+    "pressure_coefficient",
+    "gas_cases",
+]
