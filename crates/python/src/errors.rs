@@ -32,3 +32,13 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", py.get_type::<InputError>())?;
     Ok(())
 }
+
+/// `ahv-gas` errors (bad input only) → `InputError`.
+pub(crate) fn gas_error(e: ahv::gas::Error) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// An unknown pressure-method name → `InputError`.
+pub(crate) fn method_error(e: ahv::aero::methods::UnknownMethod) -> PyErr {
+    InputError::new_err(e.to_string())
+}
