@@ -10,6 +10,14 @@
 //!   the twelve coefficients of Eqs. 2–13 and the totals of Eqs. 14–17:
 //!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
 //! - [`paper`]: the paper's published model with its [`Readings`] switches.
+//! - [`lstsq`]: weighted least squares with faer (QR; SVD minimum norm when rank-deficient), RE
+//!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
+//! - [`constrained`]: equality/inequality constraints on coefficients or fitted values, and the
+//!   LASSO, as a clarabel QP.
+//! - [`fitset`]: the twelve fits as data (`data/fits.toml`), [`fit_all`] into a [`Model`], and
+//!   the Markdown report with a Table 5-style RE table.
+//!
+//! Everything is sequential (`faer::Par::Seq`) and deterministic: same input, same bytes.
 //!
 //! Angles in the fitted polynomials are in degrees (the paper's Eqs. 2–13 take degrees; STYLE.md
 //! §3 exception), altitude in km, `phi` = δT.
@@ -31,7 +39,17 @@ pub mod model;
 pub mod paper;
 pub mod terms;
 
+pub use constrained::{
+    ConstrainedFit, ConstrainedOptions, Constraint, ConstraintKind, FitStatus, Lasso,
+    constrained_least_squares,
+};
 pub use error::{Error, Result};
+pub use fitset::{
+    FitAll, FitOutcome, FitSet, FitSpec, Table, TableKind, fit_all, fit_table, report_markdown,
+};
+pub use lstsq::{
+    Design, FitOptions, FitStats, LeastSquares, least_squares, relative_error_percent,
+};
 pub use model::{
     COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, ModelInputs, ModelOutputs,
     VARIABLES, Validity, VehicleData,
