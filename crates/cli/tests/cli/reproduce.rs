@@ -24,7 +24,10 @@ fn quick_reproduce_report_structure() {
         "## Differences from the paper",
         "## Timing",
     ] {
-        assert!(report.contains(section), "report has the section {section:?}");
+        assert!(
+            report.contains(section),
+            "report has the section {section:?}"
+        );
     }
     // Every relative link resolves to a file beside the report.
     let mut links = 0;
@@ -36,17 +39,34 @@ fn quick_reproduce_report_structure() {
         links += 1;
         assert!(out.join(target).is_file(), "link target {target} exists");
     }
-    assert!(links >= 15, "the report links its figures and tables ({links} links)");
+    assert!(
+        links >= 15,
+        "the report links its figures and tables ({links} links)"
+    );
     // The five figures of the paper plus time histories, as SVG.
     let svgs = report.matches(".svg)").count();
     assert!(svgs >= 6, "at least six SVG figures linked ({svgs})");
     // Tables: the RE table has all twelve coefficients; Table 6 rows for both models.
     for key in [
-        "c_lift_a", "c_drag_a", "c_side", "c_roll", "c_pitch_a", "c_yaw", "c_thrust_c",
-        "c_thrust_n", "c_lift_e", "c_drag_e", "c_pitch_e", "fuel_flow",
+        "c_lift_a",
+        "c_drag_a",
+        "c_side",
+        "c_roll",
+        "c_pitch_a",
+        "c_yaw",
+        "c_thrust_c",
+        "c_thrust_n",
+        "c_lift_e",
+        "c_drag_e",
+        "c_pitch_e",
+        "fuel_flow",
     ] {
         assert!(report.contains(&format!("| {key} |")), "RE table row {key}");
     }
-    assert_eq!(report.matches("| P1 |").count(), 2, "trim tables for both models");
+    assert_eq!(
+        report.matches("| P1 |").count(),
+        2,
+        "trim tables for both models"
+    );
     assert_eq!(report.matches("| P3 |").count(), 2);
 }
