@@ -16,7 +16,8 @@ use crate::{cone, isentropic, normal_shock, oblique_shock, prandtl_meyer, raylei
 pub struct Case {
     /// Which relation: `isentropic`, `normal_shock`, `oblique_shock`, `theta_max`,
     /// `prandtl_meyer_nu`, `prandtl_meyer_hall`, `prandtl_meyer_inverse`, `expansion`,
-    /// `expansion_dim`, `oblique_shock_dim`, `cone`, `rayleigh`, `rayleigh_choke`, `nozzle`.
+    /// `expansion_dim`, `oblique_shock_dim`, `ramp_chain`, `cone`, `rayleigh`, `rayleigh_choke`,
+    /// `nozzle`.
     pub relation: &'static str,
     /// Named inputs (`mach`, `theta_deg`, ...).
     pub inputs: &'static [(&'static str, f64)],
@@ -151,6 +152,16 @@ static CASES: &[Case] = &[
     case!("rayleigh_choke", ["mach" => 2.5], ["tt_star_over_tt" => 1.4083], 1e-4, "reference scramjet.md §9 choking table"),
     case!("rayleigh_choke", ["mach" => 3.0], ["tt_star_over_tt" => 1.5291], 1e-4, "reference scramjet.md §9 choking table"),
     case!("rayleigh_choke", ["mach" => 3.5], ["tt_star_over_tt" => 1.6239], 1e-4, "reference scramjet.md §9 choking table"),
+    // §2.6 shock-expansion worked example (seed forebody, M 6, α 0: 5° ramp, a further 5°, then
+    // expansions back by 10° and by 21°); pressures relative to the free stream.
+    case!("ramp_chain", ["mach" => 6.0, "theta1_deg" => 5.0, "theta2_deg" => 5.0, "turn_deg" => 10.0],
+        ["beta1_deg" => 13.160, "p1_p_inf" => 2.0103, "m1" => 5.3157, "p01_p0_inf" => 0.9662,
+         "beta2_deg" => 14.386, "p2_p_inf" => 3.7557, "m2" => 4.7563, "p02_p0_inf" => 0.9427,
+         "m3" => 5.9412, "p3_p_inf" => 1.0015], 1e-4, "reference gasdynamics-and-panels.md §2.6"),
+    case!("ramp_chain", ["mach" => 6.0, "theta1_deg" => 5.0, "theta2_deg" => 5.0, "turn_deg" => 21.0],
+        ["m3" => 7.9811, "p3_p_inf" => 0.1548, "cp3" => -0.03354], 3e-4, "reference gasdynamics-and-panels.md §2.6"),
+    case!("ramp_chain", ["mach" => 6.0, "theta1_deg" => 10.0, "theta2_deg" => 0.0, "turn_deg" => 0.0],
+        ["p2_p_inf" => 3.6677, "m2" => 4.6478, "p02_p0_inf" => 0.8069], 1e-4, "reference gasdynamics-and-panels.md §2.6 (single 10° wedge)"),
     case!("nozzle", ["mach" => 1.5, "area_ratio" => 3.0], ["mach_exit" => 2.8085, "p_exit_over_p_in" => 0.13353], 1e-4, SCR),
 ];
 
@@ -261,6 +272,25 @@ pub fn evaluate(case: &Case) -> Result<Vec<(&'static str, f64)>> {
                 ("p2_p1", r.p2_p1),
                 ("t2_t1", r.t2_t1),
                 ("pt2_pt1", r.pt2_pt1),
+            ]
+        }
+        "ramp_chain" => {
+            let a = oblique_shock::oblique_shock(m, deg(input(case, "theta1_deg")), g)?;
+            let b = oblique_shock::oblique_shock(a.m2, deg(input(case, "theta2_deg")), g)?;
+            let e = prandtl_meyer::expand(b.m2, deg(input(case, "turn_deg")), g)?;
+            let p3 = a.p2_p1 * b.p2_p1 * e.p2_p1;
+            vec![
+                ("beta1_deg", a.beta_rad.to_degrees()),
+                ("p1_p_inf", a.p2_p1),
+                ("m1", a.m2),
+                ("p01_p0_inf", a.p02_p01),
+                ("beta2_deg", b.beta_rad.to_degrees()),
+                ("p2_p_inf", a.p2_p1 * b.p2_p1),
+                ("m2", b.m2),
+                ("p02_p0_inf", a.p02_p01 * b.p02_p01),
+                ("m3", e.m2.unwrap_or(f64::NAN)),
+                ("p3_p_inf", p3),
+                ("cp3", (p3 - 1.0) * 2.0 / (g * m * m)),
             ]
         }
         "rayleigh_choke" => vec![("tt_star_over_tt", 1.0 / rayleigh::tt_over_tt_star(m, g))],

@@ -97,6 +97,12 @@ pub(crate) fn beta_at_theta_max(m1: f64, gamma: f64) -> f64 {
 /// Weak root of the NACA 1135 cubic (trigonometric solution), as a shock angle, rad. `None`
 /// when the discriminant says there are not three real roots (θ ≥ θ_max up to rounding).
 pub fn weak_root_cubic(m1: f64, theta_rad: f64, gamma: f64) -> Option<f64> {
+    cubic_roots(m1, theta_rad, gamma).map(|r| r[1])
+}
+
+/// All three roots of the NACA 1135 cubic as shock angles, rad: `[strong, weak, spurious]`
+/// (k = 0, 1, 2 of the trigonometric solution); `None` without three real roots.
+pub fn cubic_roots(m1: f64, theta_rad: f64, gamma: f64) -> Option<[f64; 3]> {
     let m_sq = m1 * m1;
     let (st, ct) = theta_rad.sin_cos();
     let st2 = st * st;
@@ -112,9 +118,11 @@ pub fn weak_root_cubic(m1: f64, theta_rad: f64, gamma: f64) -> Option<f64> {
     }
     let arg = (1.5 * q / p * (-3.0 / p).sqrt()).clamp(-1.0, 1.0);
     let phi = arg.acos() / 3.0;
-    let s = 2.0 * (-p / 3.0).sqrt() * (phi - 2.0 * PI / 3.0).cos();
-    let x = (s - b / 3.0).clamp(0.0, 1.0);
-    Some(x.sqrt().asin())
+    let root = |k: f64| {
+        let s = 2.0 * (-p / 3.0).sqrt() * (phi - 2.0 * PI * k / 3.0).cos();
+        (s - b / 3.0).clamp(0.0, 1.0).sqrt().asin()
+    };
+    Some([root(0.0), root(1.0), root(2.0)])
 }
 
 /// The downstream state for shock angle `beta_rad` and deflection `theta_rad` on it.
@@ -219,9 +227,12 @@ mod tests {
 
     #[test]
     fn cubic_roots_match_reference() {
-        // Reference §1.3: M 6, θ 10° weak root 17.587°, and the polished value agrees with
-        // the raw cubic to 1e-9 (no merging roots at this θ).
+        // Reference §1.3: M 6, θ 10° roots 87.612° (strong), 17.587° (weak), 5.199° (spurious),
+        // and the polished value agrees with the raw cubic to 1e-9 (no merging roots here).
         let t = 10f64.to_radians();
+        let r = cubic_roots(6.0, t, 1.4).unwrap();
+        assert_relative_eq!(r[0].to_degrees(), 87.612, max_relative = 1e-5);
+        assert_relative_eq!(r[2].to_degrees(), 5.199, max_relative = 1e-4);
         let w = weak_root_cubic(6.0, t, 1.4).unwrap();
         assert_relative_eq!(w.to_degrees(), 17.587, max_relative = 3e-5);
         let s = oblique_shock(6.0, t, 1.4).unwrap();

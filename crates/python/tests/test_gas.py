@@ -73,6 +73,17 @@ def evaluate(case):
         return {"shock_deg": c["shock_deg"], "cp": c["cp"], "mach_surface": c["mach_surface"]}
     if r == "rayleigh":
         return ahv.rayleigh_heat_addition(m, i["tt2_over_tt1"], g)
+    if r == "ramp_chain":
+        a = ahv.oblique_shock(m, i["theta1_deg"], g)
+        b = ahv.oblique_shock(a["m2"], i["theta2_deg"], g)
+        e = ahv.prandtl_meyer_expand(b["m2"], i["turn_deg"], g)
+        p3 = a["p2_p1"] * b["p2_p1"] * e["p2_p1"]
+        return {
+            "beta1_deg": a["beta_deg"], "p1_p_inf": a["p2_p1"], "m1": a["m2"], "p01_p0_inf": a["p02_p01"],
+            "beta2_deg": b["beta_deg"], "p2_p_inf": a["p2_p1"] * b["p2_p1"], "m2": b["m2"],
+            "p02_p0_inf": a["p02_p01"] * b["p02_p01"], "m3": e["m2"], "p3_p_inf": p3,
+            "cp3": (p3 - 1) * 2 / (g * m * m),
+        }
     if r == "rayleigh_choke":
         return {"tt_star_over_tt": 1.0 / ahv.rayleigh_ratios(m, g)["tt_over_tt_star"]}
     if r == "nozzle":
