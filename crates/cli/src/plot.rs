@@ -55,21 +55,38 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// Renders `panels` on a grid of `cols` columns, each `w`×`h` pixels, and returns the SVG text.
-pub(crate) fn panels_svg(title: &str, panels: &[Panel], cols: usize, w: u32, h: u32) -> Result<String> {
+pub(crate) fn panels_svg(
+    title: &str,
+    panels: &[Panel],
+    cols: usize,
+    w: u32,
+    h: u32,
+) -> Result<String> {
     let cols = cols.max(1);
     let rows = panels.len().div_ceil(cols).max(1);
     let mut svg = String::new();
     {
         let total_h = rows as u32 * h + 40;
-        let root = SVGBackend::with_string(&mut svg, (cols as u32 * w, total_h)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut svg, (cols as u32 * w, total_h)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
         let root = root
             .titled(title, ("sans-serif", 22))
             .map_err(|e| anyhow!("plot: {e}"))?;
         let areas = root.split_evenly((rows, cols));
         for (panel, area) in panels.iter().zip(areas.iter()) {
-            let (x0, x1) = bounds(panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-            let (y0, y1) = bounds(panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+            let (x0, x1) = bounds(
+                panel
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().map(|p| p.0)),
+            );
+            let (y0, y1) = bounds(
+                panel
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().map(|p| p.1)),
+            );
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.title, ("sans-serif", 16))
                 .margin(8)
@@ -105,7 +122,10 @@ pub(crate) fn panels_svg(title: &str, panels: &[Panel], cols: usize, w: u32, h: 
                         .map_err(|e| anyhow!("plot: {e}"))?
                         .label(s.label.as_str())
                         .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], legend_color.stroke_width(2))
+                            PathElement::new(
+                                vec![(x, y), (x + 20, y)],
+                                legend_color.stroke_width(2),
+                            )
                         });
                 }
             }

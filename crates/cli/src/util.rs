@@ -32,7 +32,10 @@ pub(crate) fn report_error(err: &anyhow::Error) -> ExitCode {
         let _ = write!(stderr, "\n  caused by: {cause}");
     }
     let _ = writeln!(stderr);
-    if err.chain().any(|c| c.downcast_ref::<InputError>().is_some()) {
+    if err
+        .chain()
+        .any(|c| c.downcast_ref::<InputError>().is_some())
+    {
         ExitCode::from(2)
     } else {
         ExitCode::from(1)
@@ -169,7 +172,10 @@ mod tests {
 
     #[test]
     fn range_syntax() {
-        assert_eq!(parse_range("mach", "5:7:0.5").unwrap(), vec![5.0, 5.5, 6.0, 6.5, 7.0]);
+        assert_eq!(
+            parse_range("mach", "5:7:0.5").unwrap(),
+            vec![5.0, 5.5, 6.0, 6.5, 7.0]
+        );
         assert_eq!(parse_range("mach", "6").unwrap(), vec![6.0]);
         assert_eq!(parse_range("mach", "5,6,7").unwrap(), vec![5.0, 6.0, 7.0]);
         assert_eq!(parse_range("a", "-2:10:1").unwrap().len(), 13);

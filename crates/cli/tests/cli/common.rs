@@ -19,7 +19,8 @@ pub(crate) fn ahv_json(args: &[&str]) -> serde_json::Value {
         "ahv {args:?} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is one JSON value");
+    let v: serde_json::Value =
+        serde_json::from_slice(&out.stdout).expect("stdout is one JSON value");
     assert!(v.is_object(), "stdout is a JSON object");
     v
 }
@@ -36,8 +37,18 @@ fn top_level_help_and_version() {
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     for sub in [
-        "config", "geometry", "aero", "engine", "fit", "model", "atmosphere", "trim", "corridor",
-        "linearize", "simulate", "reproduce",
+        "config",
+        "geometry",
+        "aero",
+        "engine",
+        "fit",
+        "model",
+        "atmosphere",
+        "trim",
+        "corridor",
+        "linearize",
+        "simulate",
+        "reproduce",
     ] {
         assert!(text.contains(sub), "--help lists {sub}");
     }

@@ -1,1 +1,68 @@
 //! CLI tests for `ahv config`.
+
+use crate::common::{ahv, tmp};
+
+#[test]
+fn default_prints_commented_toml_that_checks() {
+    let out = ahv(&["config", "default"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("[vehicle]") && text.contains("l_body_m = 4.27") && text.contains('#'));
+    let dir = tmp();
+    let p = dir.path().join("v.toml");
+    std::fs::write(&p, &text).unwrap();
+    let out = ahv(&["config", "check", p.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn check_lists_every_problem_and_exits_2() {
+    let dir = tmp();
+    let p = dir.path().join("bad.toml");
+    std::fs::write(&p, "[vehicle]\nl_body_m = -4.27\n[vehicle.wing]\nspan_m = -1\n[vehicle.mass]\nixz_kg_m2 = 430.0\n").unwrap();
+    let out = ahv(&["config", "check", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    for field in [
+        "vehicle.l_body_m",
+        "vehicle.wing.span_m",
+        "vehicle.mass.ixz_kg_m2",
+    ] {
+        assert!(err.contains(field), "{field} not named in: {err}");
+    }
+    assert!(err.contains("-4.27"), "value shown: {err}");
+}
+
+#[test]
+fn garbage_and_unknown_keys_exit_2() {
+    let dir = tmp();
+    for (name, text) in [
+        ("g.toml", "this is = = not toml ["),
+        ("u.toml", "[vehicle]\nl_bdy_m = 4\n"),
+    ] {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        let out = ahv(&["config", "check", p.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"));
+    }
+    let out = ahv(&["config", "check", "/no/such/file.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn help_teaches() {
+    for args in [
+        &["config", "--help"][..],
+        &["config", "default", "--help"],
+        &["config", "check", "--help"],
+    ] {
+        let out = ahv(args);
+        assert!(out.status.success());
+        assert!(!out.stdout.is_empty());
+    }
+}
