@@ -516,7 +516,7 @@ impl TryFrom<VehicleConfig> for Vehicle {
         let m = &c.mass;
         let mm = "vehicle.mass.";
         let n = |s: &str| format!("{mm}{s}");
-        k.range(&n("mass_kg"), m.mass_kg, 0.0, 1e9, true, false);
+        k.range(&n("mass_kg"), m.mass_kg, 0.0, 1e6, true, false);
         let mut inertia_ok = true;
         inertia_ok &= k.range(&n("ix_kg_m2"), m.ix_kg_m2, 0.0, 1e12, true, false);
         inertia_ok &= k.range(&n("iy_kg_m2"), m.iy_kg_m2, 0.0, 1e12, true, false);
