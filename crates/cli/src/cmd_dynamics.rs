@@ -1,52 +1,634 @@
-//! `ahv trim | corridor | linearize | simulate` (issue 6).
+//! `ahv trim | corridor | linearize | simulate` (issue 6): the 6-DOF model of a model file.
 
-use anyhow::{Result, bail};
-use clap::Args;
+use crate::cmd_model::fit_error;
+use crate::plot::{Panel, Series, panels_svg};
+use crate::util::{
+    atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, thread_pool,
+};
+use ahv::dynamics::corridor::{
+    CONSTRAINTS, CorridorCell, CorridorOptions, boundaries, corridor, corridor_point,
+};
+use ahv::dynamics::eom::{HeatingModel, Vehicle6Dof, VehicleOptions};
+use ahv::dynamics::linearize::linearize;
+use ahv::dynamics::lqr::{LqrController, LqrWeights};
+use ahv::dynamics::mcap_log::McapLog;
+use ahv::dynamics::simulate::{
+    InputChannel, InputEvent, InputShape, OpenLoop, SimOptions, simulate,
+};
+use ahv::dynamics::trim::{TrimAxes, TrimOptions, TrimResult, trim};
+use ahv::fit::Model;
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use serde_json::{Value, json};
+use std::path::PathBuf;
+
+/// Options shared by every dynamics command: the model file and the vehicle switches.
+#[derive(Args, Clone)]
+pub(crate) struct VehicleArgs {
+    /// Model file (`ahv-model/1` JSON from `ahv model paper` or `ahv fit`).
+    #[arg(long)]
+    model: PathBuf,
+    /// Replace the model's I_xz [kg*m^2] (the paper prints 430, which is not physical).
+    #[arg(long = "ixz-kg-m2", allow_hyphen_values = true)]
+    ixz_kg_m2: Option<f64>,
+    /// Accept a non-physical inertia tensor (e.g. I_xz = 430) instead of rejecting it.
+    #[arg(long)]
+    allow_nonphysical_inertia: bool,
+    /// Flip the sign of the model's side force C_Y (if it is positive to port).
+    #[arg(long)]
+    flip_side_force: bool,
+    /// Heating model of Eq. 50: power-law (dQ = 9.4369e-5 rho^0.5 V^3.15) or sutton-graves.
+    #[arg(long, value_enum, default_value_t = Heating::PowerLaw)]
+    heating: Heating,
+    /// Nose radius [m] for --heating sutton-graves.
+    #[arg(long = "nose-radius-m", default_value_t = 0.1)]
+    nose_radius_m: f64,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Heating {
+    PowerLaw,
+    SuttonGraves,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Axes {
+    Full,
+    Longitudinal,
+}
+
+fn load(v: &VehicleArgs) -> Result<(Model, Vehicle6Dof)> {
+    let model = Model::load(&v.model).map_err(fit_error)?;
+    if !(v.nose_radius_m.is_finite() && v.nose_radius_m > 0.0) {
+        return Err(input_error(format!(
+            "--nose-radius-m {}: must be a finite value > 0 m",
+            v.nose_radius_m
+        )));
+    }
+    let opts = VehicleOptions {
+        ixz_override_kg_m2: v.ixz_kg_m2,
+        allow_nonphysical_inertia: v.allow_nonphysical_inertia,
+        side_force_sign: if v.flip_side_force { -1.0 } else { 1.0 },
+        transport_rate: false,
+        heating: match v.heating {
+            Heating::PowerLaw => HeatingModel::default(),
+            Heating::SuttonGraves => HeatingModel::sutton_graves(v.nose_radius_m),
+        },
+    };
+    let veh = Vehicle6Dof::from_model(&model, &opts)
+        .map_err(|e| input_error(format!("{}: {e}", v.model.display())))?;
+    Ok((model, veh))
+}
+
+fn dyn_err(e: ahv::dynamics::Error) -> anyhow::Error {
+    use ahv::dynamics::Error as E;
+    match e {
+        E::Invalid { .. } | E::Atmosphere(_) | E::NonPhysicalInertia { .. } => {
+            input_error(e.to_string())
+        }
+        other => anyhow::Error::new(other),
+    }
+}
 
 /// Arguments of `ahv trim`.
 #[derive(Args)]
+#[command(
+    long_about = "Level, wings-level cruise trim of a model file, all axes at once (Levenberg-Marquardt \
+with bounds and multi-start). Prints status (trimmed, no_equilibrium, limit_alpha, limit_elevator, \
+limit_throttle, not_converged), alpha_deg, de_deg (de1 = de2), phi (throttle), mach, dynamic_pressure_pa, \
+heating_w_m2, residual and other_equilibria. Limits: alpha -2..10 deg, elevons -20..20 deg, phi 0..1. \
+A status is a result (exit code 0), not an error.\n\nExamples:\n  ahv model paper --out paper.json\n  \
+ahv trim --model paper.json --speed-m-s 1788.2 --altitude-km 24.4 --json"
+)]
 pub(crate) struct TrimArgs {
-    /// Model file (`ahv-model/1` JSON).
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speed [m/s].
+    #[arg(long = "speed-m-s")]
+    speed_m_s: f64,
+    /// Geometric altitude [km] (US76, 0 to 86).
+    #[arg(long = "altitude-km", allow_hyphen_values = true)]
+    altitude_km: f64,
+    /// Axes solved: full (6 unknowns, lateral too) or longitudinal (alpha, de, phi).
+    #[arg(long, value_enum, default_value_t = Axes::Full)]
+    axes: Axes,
+    /// Print one JSON object.
     #[arg(long)]
-    model: std::path::PathBuf,
+    json: bool,
+}
+
+fn trim_opts(axes: Axes) -> TrimOptions {
+    TrimOptions {
+        axes: match axes {
+            Axes::Full => TrimAxes::Full,
+            Axes::Longitudinal => TrimAxes::Longitudinal,
+        },
+        ..TrimOptions::default()
+    }
+}
+
+fn trim_json(t: &TrimResult) -> Value {
+    let r = t.root;
+    let deg = |f: fn(&ahv::dynamics::trim::TrimRoot) -> f64| r.as_ref().map(|x| f(x).to_degrees());
+    json!({
+        "status": t.status.as_str(),
+        "speed_m_s": t.speed_m_s,
+        "altitude_km": t.altitude_m / 1000.0,
+        "alpha_deg": deg(|x| x.alpha_rad),
+        "beta_deg": deg(|x| x.beta_rad),
+        "de_deg": deg(|x| x.de_rad),
+        "de1_deg": deg(|x| x.de_rad + x.da_rad),
+        "de2_deg": deg(|x| x.de_rad - x.da_rad),
+        "dr_deg": deg(|x| x.dr_rad),
+        "phi": r.map(|x| x.phi),
+        "mach": t.mach,
+        "dynamic_pressure_pa": t.dynamic_pressure_pa,
+        "heating_w_m2": t.heating_w_m2,
+        "residual": t.residual,
+        "other_equilibria": t.other_equilibria,
+        "equilibria": t.roots.iter().map(|q| json!({
+            "alpha_deg": q.alpha_rad.to_degrees(), "de_deg": q.de_rad.to_degrees(), "phi": q.phi,
+        })).collect::<Vec<_>>(),
+        "evaluations": t.evaluations,
+    })
+}
+
+pub(crate) fn run_trim(a: TrimArgs) -> Result<()> {
+    let (model, veh) = load(&a.vehicle)?;
+    let t = trim(
+        &veh,
+        &model,
+        a.speed_m_s,
+        a.altitude_km * 1000.0,
+        &trim_opts(a.axes),
+    )
+    .map_err(dyn_err)?;
+    if a.json {
+        print_json(&trim_json(&t))
+    } else {
+        let r = t.root;
+        print_text(&format!(
+            "status {}\nalpha {} deg, de {} deg, phi {}\nMach {}, q {} Pa, heating {} W/m2, residual {}{}",
+            t.status.as_str(),
+            fmt_opt(r.map(|x| x.alpha_rad.to_degrees())),
+            fmt_opt(r.map(|x| x.de_rad.to_degrees())),
+            fmt_opt(r.map(|x| x.phi)),
+            t.mach,
+            t.dynamic_pressure_pa,
+            t.heating_w_m2,
+            fmt_opt(t.residual),
+            if t.other_equilibria {
+                "\nanother equilibrium lies within the limits (higher phi)"
+            } else {
+                ""
+            }
+        ))
+    }
 }
 
 /// Arguments of `ahv corridor`.
 #[derive(Args)]
+#[command(
+    long_about = "Flight corridor (paper section 5.2, Eqs. 44-50) over a speed x altitude grid: at each \
+point the level trim, then the elevon (Eqs. 44-45), throttle (46) and alpha (47) limits, the Mach range of \
+the model (48), q <= 9e4 Pa (49) and heating <= 7.9e5 W/m2 (50). One CSV row per grid point (speed \
+outermost). --plot draws Fig. 7 with one boundary line per constraint. --check V,H (repeatable) or \
+--check paper (Table 6 points) reports points inside or outside.\n\nExamples:\n  ahv corridor --model \
+paper.json --speed-m-s 1400:2200:20 --altitude-km 20:32:0.25 --out corridor.csv --plot corridor.svg \
+--check paper --json"
+)]
 pub(crate) struct CorridorArgs {
-    /// Model file (`ahv-model/1` JSON).
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speed axis [m/s]: START:STOP:STEP, a value, or a comma list.
+    #[arg(long = "speed-m-s", default_value = "1400:2200:50")]
+    speed_m_s: String,
+    /// Altitude axis [km]: START:STOP:STEP, a value, or a comma list.
+    #[arg(long = "altitude-km", default_value = "20:32:0.5")]
+    altitude_km: String,
+    /// Output CSV.
     #[arg(long)]
-    model: std::path::PathBuf,
+    out: PathBuf,
+    /// Also write an SVG like the paper's Fig. 7.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Points to check: `paper` (Table 6) or `V,H` (m/s, km); repeatable.
+    #[arg(long, allow_hyphen_values = true)]
+    check: Vec<String>,
+    /// Maximum dynamic pressure [Pa] (Eq. 49).
+    #[arg(long = "q-max-pa", default_value_t = 9e4)]
+    q_max_pa: f64,
+    /// Maximum heating [W/m^2] (Eq. 50).
+    #[arg(long = "heating-max-w-m2", default_value_t = 7.9e5)]
+    heating_max_w_m2: f64,
+    /// Worker threads (default: all cores); output is identical for any value.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Print one JSON object (`checks`: speed_m_s, altitude_km, inside, violated; grid counts).
+    #[arg(long)]
+    json: bool,
+}
+
+/// The Table 6 points (V m/s, H km).
+const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)];
+
+fn parse_checks(list: &[String]) -> Result<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    for c in list {
+        if c.trim() == "paper" {
+            out.extend(TABLE6);
+            continue;
+        }
+        let parts: Vec<&str> = c.split(',').collect();
+        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        match (
+            parts.len(),
+            parts.first().and_then(|s| num(s)),
+            parts.get(1).and_then(|s| num(s)),
+        ) {
+            (2, Some(v), Some(h)) => out.push((v, h)),
+            _ => {
+                return Err(input_error(format!(
+                    "--check {c:?}: expected `paper` or `V,H` (m/s, km)"
+                )));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn holds_cell(h: Option<bool>) -> &'static str {
+    match h {
+        Some(true) => "true",
+        Some(false) => "false",
+        None => "",
+    }
+}
+
+fn cell_csv(c: &CorridorCell) -> String {
+    let r = c.trim.root;
+    let mut f = vec![
+        format!("{}", c.speed_m_s),
+        format!("{}", c.altitude_m / 1000.0),
+        format!("{}", c.trim.mach),
+        c.trim.status.as_str().to_string(),
+        fmt_opt(r.map(|x| x.alpha_rad.to_degrees())),
+        fmt_opt(r.map(|x| x.de_rad.to_degrees())),
+        fmt_opt(r.map(|x| x.phi)),
+        format!("{}", c.trim.dynamic_pressure_pa),
+        format!("{}", c.trim.heating_w_m2),
+        fmt_opt(c.trim.residual),
+    ];
+    f.extend(c.holds.iter().map(|h| holds_cell(*h).to_string()));
+    f.push(c.inside.to_string());
+    f.push(c.violated().join(";"));
+    f.join(",")
+}
+
+/// CSV header of `ahv corridor`.
+const CORRIDOR_HEADER: &str = "speed_m_s,altitude_km,mach,status,alpha_deg,de_deg,phi,dynamic_pressure_pa,heating_w_m2,residual,\
+equilibrium,eq44_45_elevator,eq46_throttle,eq47_alpha,eq48_speed,eq49_dynamic_pressure,eq50_heating,inside,violated";
+
+pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
+    let (model, veh) = load(&a.vehicle)?;
+    let speeds = parse_range("speed-m-s", &a.speed_m_s)?;
+    let alts_km = parse_range("altitude-km", &a.altitude_km)?;
+    let alts: Vec<f64> = alts_km.iter().map(|h| h * 1000.0).collect();
+    let checks = parse_checks(&a.check)?;
+    for (name, v) in [
+        ("q-max-pa", a.q_max_pa),
+        ("heating-max-w-m2", a.heating_max_w_m2),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(input_error(format!(
+                "--{name} {v}: must be a finite value > 0"
+            )));
+        }
+    }
+    let opts = CorridorOptions {
+        q_max_pa: a.q_max_pa,
+        heating_max_w_m2: a.heating_max_w_m2,
+        ..CorridorOptions::default()
+    };
+    let pool = thread_pool(a.threads)?;
+    let pb = crate::util::progress_bar(speeds.len() as u64, "corridor");
+    let cells = pool
+        .install(|| corridor(&veh, &model, &speeds, &alts, &opts))
+        .map_err(dyn_err)?;
+    pb.finish_and_clear();
+    let mut csv = String::from(CORRIDOR_HEADER);
+    csv.push('\n');
+    for c in &cells {
+        csv.push_str(&cell_csv(c));
+        csv.push('\n');
+    }
+    atomic_write(&a.out, csv.as_bytes())?;
+    let mut check_cells = Vec::new();
+    for &(v, h) in &checks {
+        check_cells.push(corridor_point(&veh, &model, v, h * 1000.0, &opts).map_err(dyn_err)?);
+    }
+    if let Some(p) = &a.plot {
+        let bl = boundaries(&veh, &model, &cells, &speeds, &alts, &opts);
+        let mut series = vec![Series {
+            label: "inside (grid)".into(),
+            points: cells
+                .iter()
+                .filter(|c| c.inside)
+                .map(|c| (c.speed_m_s, c.altitude_m / 1000.0))
+                .collect(),
+            markers: true,
+        }];
+        for b in &bl {
+            if b.points.is_empty() {
+                continue;
+            }
+            series.push(Series {
+                label: format!("{} limit", b.name),
+                points: b.points.iter().map(|&(v, h)| (v, h / 1000.0)).collect(),
+                markers: false,
+            });
+        }
+        if !check_cells.is_empty() {
+            series.push(Series {
+                label: "check points".into(),
+                points: check_cells
+                    .iter()
+                    .map(|c| (c.speed_m_s, c.altitude_m / 1000.0))
+                    .collect(),
+                markers: true,
+            });
+        }
+        let panel = Panel {
+            title: "Flight corridor (Eqs. 44-50)".into(),
+            x_label: "V [m/s]".into(),
+            y_label: "H [km]".into(),
+            series,
+        };
+        let svg = panels_svg("ahv corridor", &[panel], 1, 900, 650)?;
+        atomic_write(p, svg.as_bytes())?;
+    }
+    let inside = cells.iter().filter(|c| c.inside).count();
+    let checks_json: Vec<Value> = check_cells
+        .iter()
+        .map(|c| {
+            json!({"speed_m_s": c.speed_m_s, "altitude_km": c.altitude_m / 1000.0, "inside": c.inside,
+                "violated": c.violated(), "status": c.trim.status.as_str()})
+        })
+        .collect();
+    if a.json {
+        print_json(
+            &json!({"cells": cells.len(), "inside": inside, "constraints": CONSTRAINTS,
+            "out": a.out.display().to_string(), "checks": checks_json}),
+        )
+    } else {
+        let mut text = format!(
+            "{} grid points, {} inside; wrote {}",
+            cells.len(),
+            inside,
+            a.out.display()
+        );
+        for c in &check_cells {
+            text.push_str(&format!(
+                "\n({} m/s, {} km): {}{}",
+                c.speed_m_s,
+                c.altitude_m / 1000.0,
+                if c.inside { "inside" } else { "outside" },
+                if c.inside {
+                    String::new()
+                } else {
+                    format!(" (violated: {})", c.violated().join(", "))
+                }
+            ));
+        }
+        print_text(&text)
+    }
 }
 
 /// Arguments of `ahv linearize`.
 #[derive(Args)]
+#[command(
+    long_about = "Linearize the 6-DOF model about the level trim by central differences: A (12x12), \
+B (12x4), eigenvalues (faer) and named modes (short_period, phugoid, height, dutch_roll, roll, spiral, \
+neutral). States: v_m_s, mu_rad, chi_rad, radius_m, longitude_rad, latitude_rad, p_rad_s, q_rad_s, r_rad_s, \
+phi_rad, theta_rad, psi_rad; inputs: de1_rad, de2_rad, dr_rad, phi.\n\nExample:\n  ahv linearize --model \
+paper.json --speed-m-s 1788.2 --altitude-km 24.4 --json"
+)]
 pub(crate) struct LinearizeArgs {
-    /// Model file (`ahv-model/1` JSON).
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speed [m/s].
+    #[arg(long = "speed-m-s")]
+    speed_m_s: f64,
+    /// Geometric altitude [km].
+    #[arg(long = "altitude-km", allow_hyphen_values = true)]
+    altitude_km: f64,
+    /// Print one JSON object (`states`, `inputs`, `a`, `b`, `eigenvalues`, `modes`, `trim`).
     #[arg(long)]
-    model: std::path::PathBuf,
+    json: bool,
+}
+
+fn trimmed(model: &Model, veh: &Vehicle6Dof, v: f64, h_km: f64) -> Result<TrimResult> {
+    let t = trim(veh, model, v, h_km * 1000.0, &TrimOptions::default()).map_err(dyn_err)?;
+    if t.state.is_none() {
+        anyhow::bail!(
+            "no equilibrium to start from at {v} m/s, {h_km} km: trim status {}",
+            t.status.as_str()
+        );
+    }
+    Ok(t)
+}
+
+pub(crate) fn run_linearize(a: LinearizeArgs) -> Result<()> {
+    let (model, veh) = load(&a.vehicle)?;
+    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
+    let (x0, u0) = (t.state.unwrap_or_default(), t.controls.unwrap_or_default());
+    let lin = linearize(&veh, &model, &x0, &u0).map_err(dyn_err)?;
+    let modes: Vec<Value> = lin
+        .modes
+        .iter()
+        .map(|m| json!({"name": m.name, "re": m.re, "im": m.im}))
+        .collect();
+    if a.json {
+        print_json(&json!({
+            "states": lin.states, "inputs": lin.inputs, "a": lin.a, "b": lin.b,
+            "eigenvalues": lin.eigenvalues.iter().map(|&(r, i)| vec![r, i]).collect::<Vec<_>>(),
+            "modes": modes, "trim": trim_json(&t),
+        }))
+    } else {
+        let mut s = format!(
+            "trim {} at {} m/s, {} km\neigenvalues (mode: re, im):",
+            t.status.as_str(),
+            a.speed_m_s,
+            a.altitude_km
+        );
+        for m in &lin.modes {
+            s.push_str(&format!("\n  {:<14} {:+.6e} {:+.6e}", m.name, m.re, m.im));
+        }
+        print_text(&s)
+    }
 }
 
 /// Arguments of `ahv simulate`.
 #[derive(Args)]
+#[command(
+    long_about = "Simulate the 6-DOF model (Eqs. 18-32) from the level trim with fixed-step RK4 and \
+write an MCAP log for Foxglove: /ahv/state (JSON, schema ahv.State), /tf (foxglove.FrameTransform), \
+/location (foxglove.LocationFix). The airframe is statically unstable (short period ~ +5.5 1/s): with \
+--controller none it diverges within seconds and the log ends where the run stopped (status \
+left_model_range). --controller lqr (default) closes the loop with an LQR designed on the linearization. \
+Input schedules: --step CH:START_S:DURATION_S:AMPLITUDE, --doublet CH:START_S:DURATION_S:AMPLITUDE with \
+CH one of de, da, de1, de2, dr (amplitude in deg) or phi.\n\nExamples:\n  ahv simulate --model paper.json \
+--speed-m-s 1788.2 --altitude-km 24.4 --duration-s 60 --out flight.mcap\n  ahv simulate --model paper.json \
+--speed-m-s 1788.2 --altitude-km 24.4 --duration-s 20 --doublet de:1:1:0.5 --out doublet.mcap --json"
+)]
 pub(crate) struct SimulateArgs {
-    /// Model file (`ahv-model/1` JSON).
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speed [m/s].
+    #[arg(long = "speed-m-s")]
+    speed_m_s: f64,
+    /// Geometric altitude [km].
+    #[arg(long = "altitude-km", allow_hyphen_values = true)]
+    altitude_km: f64,
+    /// Duration [s].
+    #[arg(long = "duration-s", default_value_t = 10.0)]
+    duration_s: f64,
+    /// Output MCAP file (written atomically).
     #[arg(long)]
-    model: std::path::PathBuf,
+    out: PathBuf,
+    /// Controller: lqr (built in) or none (open loop at the trim controls).
+    #[arg(long, value_enum, default_value_t = ControllerKind::Lqr)]
+    controller: ControllerKind,
+    /// Log rate [Hz].
+    #[arg(long = "rate-hz", default_value_t = 50.0)]
+    rate_hz: f64,
+    /// Integration step [s].
+    #[arg(long = "dt-s", default_value_t = 1e-3)]
+    dt_s: f64,
+    /// A step input CH:START_S:DURATION_S:AMPLITUDE (repeatable; duration 0 = held).
+    #[arg(long, allow_hyphen_values = true)]
+    step: Vec<String>,
+    /// A doublet CH:START_S:DURATION_S:AMPLITUDE (repeatable).
+    #[arg(long, allow_hyphen_values = true)]
+    doublet: Vec<String>,
+    /// Print one JSON object (status, end time, deviations, samples).
+    #[arg(long)]
+    json: bool,
 }
 
-pub(crate) fn run_trim(_a: TrimArgs) -> Result<()> {
-    bail!("`ahv trim` is not built yet (issue 6)")
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum ControllerKind {
+    Lqr,
+    None,
 }
 
-pub(crate) fn run_corridor(_a: CorridorArgs) -> Result<()> {
-    bail!("`ahv corridor` is not built yet (issue 6)")
+fn parse_input(text: &str, shape: InputShape) -> Result<InputEvent> {
+    let bad = || {
+        input_error(format!(
+            "input {text:?}: expected CH:START_S:DURATION_S:AMPLITUDE with CH de, da, de1, de2, dr or phi"
+        ))
+    };
+    let p: Vec<&str> = text.split(':').collect();
+    if p.len() != 4 {
+        return Err(bad());
+    }
+    let channel = match p[0] {
+        "de" => InputChannel::De,
+        "da" => InputChannel::Da,
+        "de1" => InputChannel::De1,
+        "de2" => InputChannel::De2,
+        "dr" => InputChannel::Dr,
+        "phi" => InputChannel::Phi,
+        _ => return Err(bad()),
+    };
+    let n: Vec<f64> = p[1..]
+        .iter()
+        .map(|s| s.parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(bad)?;
+    let amplitude = if channel == InputChannel::Phi {
+        n[2]
+    } else {
+        n[2].to_radians()
+    };
+    Ok(InputEvent {
+        channel,
+        shape,
+        start_s: n[0],
+        duration_s: n[1],
+        amplitude,
+    })
 }
 
-pub(crate) fn run_linearize(_a: LinearizeArgs) -> Result<()> {
-    bail!("`ahv linearize` is not built yet (issue 6)")
-}
-
-pub(crate) fn run_simulate(_a: SimulateArgs) -> Result<()> {
-    bail!("`ahv simulate` is not built yet (issue 6)")
+pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
+    let (model, veh) = load(&a.vehicle)?;
+    let mut inputs = Vec::new();
+    for s in &a.step {
+        inputs.push(parse_input(s, InputShape::Step)?);
+    }
+    for s in &a.doublet {
+        inputs.push(parse_input(s, InputShape::Doublet)?);
+    }
+    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
+    let (x0, u0) = (t.state.unwrap_or_default(), t.controls.unwrap_or_default());
+    let opts = SimOptions {
+        duration_s: a.duration_s,
+        dt_s: a.dt_s,
+        log_rate_hz: a.rate_hz,
+        inputs,
+        ..SimOptions::default()
+    };
+    let mut meta = std::collections::BTreeMap::new();
+    let tj = trim_json(&t);
+    if let Value::Object(m) = &tj {
+        for (k, v) in m {
+            if !v.is_array() {
+                meta.insert(k.clone(), v.to_string());
+            }
+        }
+    }
+    meta.insert("model".into(), a.vehicle.model.display().to_string());
+    meta.insert(
+        "controller".into(),
+        if a.controller == ControllerKind::Lqr {
+            "lqr"
+        } else {
+            "none"
+        }
+        .into(),
+    );
+    let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &meta).map_err(dyn_err)?;
+    let res = match a.controller {
+        ControllerKind::Lqr => {
+            let lin = linearize(&veh, &model, &x0, &u0).map_err(dyn_err)?;
+            let mut c =
+                LqrController::design(&lin, &x0, &u0, &LqrWeights::default()).map_err(dyn_err)?;
+            simulate(&veh, &model, &x0, &mut c, &opts, &mut |s| log.write(s))
+        }
+        ControllerKind::None => simulate(&veh, &model, &x0, &mut OpenLoop(u0), &opts, &mut |s| {
+            log.write(s)
+        }),
+    }
+    .map_err(dyn_err)?;
+    let bytes = log.finish().map_err(dyn_err)?.into_inner();
+    atomic_write(&a.out, &bytes).with_context(|| format!("writing {}", a.out.display()))?;
+    if a.json {
+        print_json(&json!({
+            "status": res.status.as_str(), "t_end_s": res.t_end_s, "steps": res.steps, "samples": res.samples,
+            "max_altitude_deviation_m": res.max_altitude_deviation_m,
+            "max_speed_deviation_m_s": res.max_speed_deviation_m_s, "fuel_used_kg": res.fuel_used_kg,
+            "detail": res.detail, "out": a.out.display().to_string(), "trim": tj,
+        }))
+    } else {
+        print_text(&format!(
+            "{} at t = {} s ({} samples); max |dH| {} m, max |dV| {} m/s; wrote {}{}",
+            res.status.as_str(),
+            res.t_end_s,
+            res.samples,
+            res.max_altitude_deviation_m,
+            res.max_speed_deviation_m_s,
+            a.out.display(),
+            res.detail.map(|d| format!(" ({d})")).unwrap_or_default()
+        ))
+    }
 }

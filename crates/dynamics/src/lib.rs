@@ -53,6 +53,7 @@ pub mod cases;
 pub mod corridor;
 pub mod eom;
 pub mod error;
+pub mod fit_model;
 pub mod integrate;
 pub mod linearize;
 pub mod lqr;
