@@ -511,9 +511,58 @@ pub(crate) struct SimulateArgs {
     /// A doublet CH:START_S:DURATION_S:AMPLITUDE (repeatable).
     #[arg(long, allow_hyphen_values = true)]
     doublet: Vec<String>,
+    /// Also write time histories (altitude, speed, α, pitch rate, elevator, δT) as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
     /// Print one JSON object (status, end time, deviations, samples).
     #[arg(long)]
     json: bool,
+}
+
+/// One logged sample kept for the time-history figure.
+struct HistoryRow {
+    t_s: f64,
+    altitude_m: f64,
+    v_m_s: f64,
+    alpha_deg: f64,
+    q_deg_s: f64,
+    de_deg: f64,
+    phi: f64,
+}
+
+fn history_svg(rows: &[HistoryRow], title: &str) -> Result<String> {
+    let series = |label: &str, f: &dyn Fn(&HistoryRow) -> f64| Series {
+        label: label.to_string(),
+        points: rows.iter().map(|r| (r.t_s, f(r))).collect(),
+        markers: false,
+    };
+    let panel = |title: &str, y: &str, s: Vec<Series>| Panel {
+        title: title.to_string(),
+        x_label: "t [s]".to_string(),
+        y_label: y.to_string(),
+        series: s,
+    };
+    let panels = vec![
+        panel("altitude", "H [m]", vec![series("H", &|r| r.altitude_m)]),
+        panel("speed", "V [m/s]", vec![series("V", &|r| r.v_m_s)]),
+        panel(
+            "angle of attack",
+            "alpha [deg]",
+            vec![series("alpha", &|r| r.alpha_deg)],
+        ),
+        panel("pitch rate", "q [deg/s]", vec![series("q", &|r| r.q_deg_s)]),
+        panel(
+            "elevator (mean of de1, de2)",
+            "de [deg]",
+            vec![series("de", &|r| r.de_deg)],
+        ),
+        panel(
+            "fuel equivalence ratio",
+            "phi [-]",
+            vec![series("phi", &|r| r.phi)],
+        ),
+    ];
+    panels_svg(title, &panels, 2, 520, 300)
 }
 
 #[derive(Clone, Copy, ValueEnum, PartialEq)]
@@ -598,18 +647,43 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
         .into(),
     );
     let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &meta).map_err(dyn_err)?;
+    let mut history: Vec<HistoryRow> = Vec::new();
+    let keep = a.plot.is_some();
+    let mut sink = |s: &ahv::dynamics::simulate::Sample| {
+        if keep {
+            history.push(HistoryRow {
+                t_s: s.t_s,
+                altitude_m: s.state.altitude_m(),
+                v_m_s: s.state.v_m_s,
+                alpha_deg: s.eval.angles.alpha_rad.to_degrees(),
+                q_deg_s: s.state.q_rad_s.to_degrees(),
+                de_deg: 0.5 * (s.controls.de1_rad + s.controls.de2_rad).to_degrees(),
+                phi: s.controls.phi,
+            });
+        }
+        log.write(s)
+    };
     let res = match a.controller {
         ControllerKind::Lqr => {
             let lin = linearize(&veh, &model, &x0, &u0).map_err(dyn_err)?;
             let mut c =
                 LqrController::design(&lin, &x0, &u0, &LqrWeights::default()).map_err(dyn_err)?;
-            simulate(&veh, &model, &x0, &mut c, &opts, &mut |s| log.write(s))
+            simulate(&veh, &model, &x0, &mut c, &opts, &mut sink)
         }
-        ControllerKind::None => simulate(&veh, &model, &x0, &mut OpenLoop(u0), &opts, &mut |s| {
-            log.write(s)
-        }),
+        ControllerKind::None => simulate(&veh, &model, &x0, &mut OpenLoop(u0), &opts, &mut sink),
     }
     .map_err(dyn_err)?;
+    if let Some(path) = &a.plot {
+        let title = format!(
+            "ahv simulate: V0 {} m/s, H0 {} km, {} s ({})",
+            a.speed_m_s,
+            a.altitude_km,
+            a.duration_s,
+            res.status.as_str()
+        );
+        atomic_write(path, history_svg(&history, &title)?.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
     let bytes = log.finish().map_err(dyn_err)?.into_inner();
     atomic_write(&a.out, &bytes).with_context(|| format!("writing {}", a.out.display()))?;
     if a.json {
