@@ -42,3 +42,14 @@ pub(crate) fn gas_error(e: ahv::gas::Error) -> PyErr {
 pub(crate) fn method_error(e: ahv::aero::methods::UnknownMethod) -> PyErr {
     InputError::new_err(e.to_string())
 }
+
+/// `ahv-geometry` errors: invalid or unparsable configurations → `ConfigError` (every problem
+/// in the message), unreadable STL → `InputError`.
+pub(crate) fn geometry_error(e: ahv::geometry::Error) -> PyErr {
+    match e {
+        ahv::geometry::Error::Invalid(_) | ahv::geometry::Error::Toml(_) => {
+            ConfigError::new_err(e.to_string())
+        }
+        other => InputError::new_err(other.to_string()),
+    }
+}

@@ -6,6 +6,7 @@
 
 mod errors;
 mod gas;
+mod geometry;
 
 use pyo3::prelude::*;
 
@@ -15,5 +16,6 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
     gas::register(m)?;
+    geometry::register(m)?;
     Ok(())
 }

@@ -29,4 +29,5 @@ __all__ = [
     "pressure_methods",
     "pressure_coefficient",
     "gas_cases",
+    "Vehicle",
 ]

@@ -1,0 +1,197 @@
+//! `ahv.Vehicle`: the validated vehicle, its TOML, and its panel mesh as numpy arrays.
+
+use numpy::IntoPyArray;
+use numpy::ndarray::{Array1, Array2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::geometry_error;
+use ahv::geometry::{Deflections, Vehicle as RsVehicle, VehicleConfig, summary::GeometrySummary};
+
+/// A validated vehicle (the paper's Tables 1–2 plus the documented open choices by default).
+#[pyclass(name = "Vehicle", module = "ahv._ahv", frozen)]
+pub(crate) struct PyVehicle {
+    inner: RsVehicle,
+}
+
+#[pymethods]
+impl PyVehicle {
+    /// The default vehicle.
+    #[staticmethod]
+    fn default() -> Self {
+        Self {
+            inner: RsVehicle::default(),
+        }
+    }
+
+    /// Reads and validates the `[vehicle]` section of a TOML file.
+    #[staticmethod]
+    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            crate::errors::InputError::new_err(format!("reading {}: {e}", path.display()))
+        })?;
+        Self::from_toml_str(&text)
+    }
+
+    /// Parses and validates the `[vehicle]` section of a TOML text.
+    #[staticmethod]
+    fn from_toml_str(text: &str) -> PyResult<Self> {
+        let inner = VehicleConfig::from_toml_str(text)
+            .and_then(RsVehicle::try_from)
+            .map_err(geometry_error)?;
+        Ok(Self { inner })
+    }
+
+    /// The configuration as a `[vehicle]` TOML section.
+    fn to_toml(&self) -> String {
+        self.inner.config().to_toml_string()
+    }
+
+    /// Body length [m].
+    #[getter]
+    fn length_m(&self) -> f64 {
+        self.inner.length_m()
+    }
+
+    /// Reference quantities: `s_m2`, `c_m`, `b_m`, `moment_ref_m` (geometry frame).
+    fn reference<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let r = self.inner.reference();
+        let d = PyDict::new(py);
+        d.set_item("s_m2", r.s_m2)?;
+        d.set_item("c_m", r.c_m)?;
+        d.set_item("b_m", r.b_m)?;
+        d.set_item(
+            "moment_ref_m",
+            (r.moment_ref_m.x, r.moment_ref_m.y, r.moment_ref_m.z),
+        )?;
+        Ok(d)
+    }
+
+    /// The panel mesh at these deflections (degrees): a dict of numpy arrays `vertices` (n × 3,
+    /// m), `faces` (m × 3, vertex indices, outward winding), `normals` (m × 3, outward unit),
+    /// `areas` (m, m²), `centroids` (m × 3), `component` (m, index into `component_names`), plus
+    /// `component_names` and `component_systems` (lists of str).
+    #[pyo3(signature = (de1_deg = 0.0, de2_deg = 0.0, dr_deg = 0.0, *, target_panels = None))]
+    fn mesh<'py>(
+        &self,
+        py: Python<'py>,
+        de1_deg: f64,
+        de2_deg: f64,
+        dr_deg: f64,
+        target_panels: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        for (name, v) in [
+            ("de1_deg", de1_deg),
+            ("de2_deg", de2_deg),
+            ("dr_deg", dr_deg),
+        ] {
+            if !v.is_finite() || v.abs() > 90.0 {
+                return Err(crate::errors::InputError::new_err(format!(
+                    "{name} = {v}: allowed a deflection in [-90, 90] deg"
+                )));
+            }
+        }
+        let v = match target_panels {
+            Some(n) if !(200..=2_000_000).contains(&n) => {
+                return Err(crate::errors::InputError::new_err(format!(
+                    "target_panels = {n}: allowed [200, 2000000]"
+                )));
+            }
+            Some(n) => self.inner.with_target_panels(n),
+            None => self.inner.clone(),
+        };
+        let d = Deflections::from_deg(de1_deg, de2_deg, dr_deg);
+        let m = py.detach(|| v.mesh(&d));
+        let nv = m.vertices.len();
+        let nt = m.triangles.len();
+        let flat3 = |it: &mut dyn Iterator<Item = [f64; 3]>| -> Vec<f64> {
+            it.flat_map(|a| a.into_iter()).collect()
+        };
+        let shape_err =
+            |e: numpy::ndarray::ShapeError| crate::errors::InputError::new_err(e.to_string());
+        let verts = Array2::from_shape_vec(
+            (nv, 3),
+            flat3(&mut m.vertices.iter().map(|p| [p.x, p.y, p.z])),
+        )
+        .map_err(shape_err)?;
+        let faces = Array2::from_shape_vec(
+            (nt, 3),
+            m.triangles
+                .iter()
+                .flat_map(|t| t.iter().map(|&i| i as i64))
+                .collect(),
+        )
+        .map_err(shape_err)?;
+        let normals = Array2::from_shape_vec(
+            (nt, 3),
+            flat3(
+                &mut m
+                    .panels
+                    .iter()
+                    .map(|p| [p.normal.x, p.normal.y, p.normal.z]),
+            ),
+        )
+        .map_err(shape_err)?;
+        let centroids = Array2::from_shape_vec(
+            (nt, 3),
+            flat3(
+                &mut m
+                    .panels
+                    .iter()
+                    .map(|p| [p.centroid_m.x, p.centroid_m.y, p.centroid_m.z]),
+            ),
+        )
+        .map_err(shape_err)?;
+        let areas = Array1::from_iter(m.panels.iter().map(|p| p.area_m2));
+        let comp = Array1::from_iter(m.panels.iter().map(|p| p.component as i64));
+        let out = PyDict::new(py);
+        out.set_item("vertices", verts.into_pyarray(py))?;
+        out.set_item("faces", faces.into_pyarray(py))?;
+        out.set_item("normals", normals.into_pyarray(py))?;
+        out.set_item("centroids", centroids.into_pyarray(py))?;
+        out.set_item("areas", areas.into_pyarray(py))?;
+        out.set_item("component", comp.into_pyarray(py))?;
+        let names: Vec<String> = m.components.iter().map(|c| c.name.clone()).collect();
+        let systems: Vec<&str> = m
+            .components
+            .iter()
+            .map(|c| match c.system {
+                ahv::geometry::System::Aerodynamic => "aerodynamic",
+                ahv::geometry::System::Propulsion => "propulsion",
+            })
+            .collect();
+        out.set_item("component_names", names)?;
+        out.set_item("component_systems", systems)?;
+        out.set_item("volume_m3", m.section_volume_m3)?;
+        Ok(out)
+    }
+
+    /// The `geometry.json` summary as a JSON string (same keys as `ahv geometry`).
+    #[pyo3(signature = (de1_deg = 0.0, de2_deg = 0.0, dr_deg = 0.0))]
+    fn summary_json(
+        &self,
+        py: Python<'_>,
+        de1_deg: f64,
+        de2_deg: f64,
+        dr_deg: f64,
+    ) -> PyResult<String> {
+        let d = Deflections::from_deg(de1_deg, de2_deg, dr_deg);
+        let v = &self.inner;
+        let s = py.detach(|| GeometrySummary::new(v, &v.mesh(&d)));
+        serde_json::to_string(&s).map_err(|e| crate::errors::InputError::new_err(e.to_string()))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Vehicle(length_m={}, target_panels={})",
+            self.inner.length_m(),
+            self.inner.target_panels()
+        )
+    }
+}
+
+/// Registers the geometry classes.
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyVehicle>()?;
+    Ok(())
+}
