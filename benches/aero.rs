@@ -29,14 +29,21 @@ fn conditions() -> Vec<Condition> {
         .collect()
 }
 
-fn kernel_group<L: PressureLaws>(c: &mut Criterion, name: &str, make_laws: &dyn Fn(&dyn MeshSource) -> L) {
-    let pool2 = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+fn kernel_group<L: PressureLaws>(
+    c: &mut Criterion,
+    name: &str,
+    make_laws: &dyn Fn(&dyn MeshSource) -> L,
+) {
+    let pool2 = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
     let mut g = c.benchmark_group(format!("aero_kernel/{name}"));
     g.sample_size(10);
     for target in [5_000usize, 20_000, 80_000] {
-        let source = bench_vehicle(target);
-        let laws = make_laws(source.as_ref());
-        let state = PreparedState::new(source.as_ref(), &laws, &DeflectionsRad::default()).unwrap();
+        let source = bench_vehicle(target).unwrap();
+        let laws = make_laws(&source);
+        let state = PreparedState::new(&source, &laws, &DeflectionsRad::default()).unwrap();
         let k = laws.at_mach(6.0).unwrap();
         let n = state.panel_count();
         let conds = conditions();
@@ -48,7 +55,10 @@ fn kernel_group<L: PressureLaws>(c: &mut Criterion, name: &str, make_laws: &dyn 
         g.bench_with_input(BenchmarkId::new("rayon2", n), &conds, |b, conds| {
             b.iter(|| {
                 pool2.install(|| {
-                    let r: Vec<_> = conds.par_iter().map(|cond| state.total_sums(&laws, &k, cond)).collect();
+                    let r: Vec<_> = conds
+                        .par_iter()
+                        .map(|cond| state.total_sums(&laws, &k, cond))
+                        .collect();
                     black_box(r)
                 })
             })
@@ -79,7 +89,9 @@ fn constant_cp(c: &mut Criterion) {
 fn paper_axes() -> SweepAxes {
     let r = |lo: f64, hi: f64, step: f64| {
         let n = ((hi - lo) / step).round() as usize;
-        (0..=n).map(|k| (lo + k as f64 * step).to_radians()).collect::<Vec<_>>()
+        (0..=n)
+            .map(|k| (lo + k as f64 * step).to_radians())
+            .collect::<Vec<_>>()
     };
     SweepAxes {
         mach: (0..9).map(|k| 5.0 + 0.25 * k as f64).collect(),
@@ -92,7 +104,7 @@ fn paper_axes() -> SweepAxes {
 }
 
 fn sweep_paper(c: &mut Criterion) {
-    let source = bench_vehicle(0);
+    let source = bench_vehicle(0).unwrap();
     let names: Vec<String> = source
         .components(&DeflectionsRad::default())
         .unwrap()
@@ -112,7 +124,7 @@ fn sweep_paper(c: &mut Criterion) {
         }
         let pool = b.build().unwrap();
         g.bench_function(name, |b| {
-            b.iter(|| pool.install(|| black_box(sweep_with(source.as_ref(), &laws, &axes).unwrap())))
+            b.iter(|| pool.install(|| black_box(sweep_with(&source, &laws, &axes).unwrap())))
         });
     }
     g.finish();

@@ -28,6 +28,8 @@ pub enum Error {
 pub struct Config {
     /// The vehicle (geometry, mass, reference quantities, mesh resolution).
     pub vehicle: VehicleConfig,
+    /// Panel aerodynamics: pressure methods per surface (`[aero]`).
+    pub aero: ahv_aero::AeroConfig,
 }
 
 /// The validated whole-file configuration.
@@ -35,6 +37,8 @@ pub struct Config {
 pub struct ValidConfig {
     /// The validated vehicle.
     pub vehicle: Vehicle,
+    /// The checked aero section.
+    pub aero: ahv_aero::AeroConfig,
 }
 
 impl Config {
@@ -54,8 +58,42 @@ impl Config {
             }
             Err(e) => return Err(Error::Toml(e.to_string())),
         };
+        if let Err(ahv_aero::Error::Invalid {
+            field,
+            value,
+            allowed,
+        }) = self.aero.validate()
+        {
+            problems.push(Problem {
+                field,
+                value,
+                allowed,
+            });
+        }
+        // Component overrides must name a component of this vehicle's mesh.
+        if let Some(v) = &vehicle {
+            let known = ahv_aero::vehicle::VehicleSource::new(v)
+                .map(|s| s.component_names().map(str::to_string).collect::<Vec<_>>());
+            if let Ok(known) = known {
+                for key in self.aero.components.keys() {
+                    if !known.contains(key) {
+                        problems.push(Problem {
+                            field: format!("aero.components.{key}"),
+                            value: key.clone(),
+                            allowed: format!(
+                                "one of the vehicle's components: {}",
+                                known.join(", ")
+                            ),
+                        });
+                    }
+                }
+            }
+        }
         match vehicle {
-            Some(vehicle) if problems.is_empty() => Ok(ValidConfig { vehicle }),
+            Some(vehicle) if problems.is_empty() => Ok(ValidConfig {
+                vehicle,
+                aero: self.aero,
+            }),
             _ => Err(Error::Invalid(problems)),
         }
     }
@@ -63,7 +101,13 @@ impl Config {
 
 /// The commented default configuration file, composed of each crate's commented section.
 pub fn default_toml() -> String {
-    ahv_geometry::default_toml()
+    let mut text = ahv_geometry::default_toml();
+    if !text.ends_with('\n') {
+        text.push('\n');
+    }
+    text.push('\n');
+    text.push_str(&ahv_aero::config::default_toml_section());
+    text
 }
 
 #[cfg(test)]
@@ -74,7 +118,38 @@ mod tests {
     fn default_file_parses_to_default_and_validates() {
         let c = Config::from_toml_str(&default_toml()).unwrap();
         assert_eq!(c, Config::default());
+        assert_eq!(c.aero, ahv_aero::AeroConfig::default());
         assert_eq!(c.validate().unwrap().vehicle, Vehicle::default());
+    }
+
+    #[test]
+    fn aero_section_problems() {
+        let c = Config::from_toml_str(
+            "[aero]\ngamma = 0.9\n[aero.components.nosecone]\nwindward = \"newtonian\"\nleeward = \"zero\"\n",
+        )
+        .unwrap();
+        let Err(Error::Invalid(p)) = c.validate() else {
+            panic!("invalid aero section accepted")
+        };
+        assert!(p.iter().any(|p| p.field == "aero.gamma"));
+        assert!(
+            p.iter()
+                .any(|p| p.field == "aero.components.nosecone" && p.allowed.contains("left_wing"))
+        );
+        assert!(
+            Config::from_toml_str("[aero.airframe]\nwindward = \"warp\"\nleeward = \"zero\"\n")
+                .is_err()
+        );
+        let ok = Config::from_toml_str(
+            "[aero.components.tail]\nwindward = \"tangent-wedge\"\nleeward = \"zero\"\n",
+        )
+        .unwrap()
+        .validate()
+        .unwrap();
+        assert_eq!(
+            ok.aero.components["tail"].windward,
+            ahv_aero::methods::Method::TangentWedge
+        );
     }
 
     #[test]

@@ -335,16 +335,16 @@ impl crate::sweep::MeshSource for ToyVehicle {
     }
 }
 
-/// The geometry of the benches at about `target_panels` aerodynamic panels (0: the default
-/// resolution).
-pub fn bench_vehicle(target_panels: usize) -> Box<dyn crate::sweep::MeshSource> {
-    let target = if target_panels == 0 {
-        5_000
+/// The default vehicle ([`ahv_geometry::Vehicle::default`], the paper's Tables 1-2), meshed at
+/// about `target_panels` panels in all (0: its default resolution): the geometry of the benches.
+pub fn bench_vehicle(target_panels: usize) -> crate::error::Result<crate::vehicle::VehicleSource> {
+    let v = ahv_geometry::Vehicle::default();
+    let v = if target_panels == 0 {
+        v
     } else {
-        target_panels
+        v.with_target_panels(target_panels)
     };
-    let n = ((target as f64 / 14.0).sqrt().round() as usize).max(1);
-    Box::new(ToyVehicle { n })
+    crate::vehicle::VehicleSource::new(&v)
 }
 
 #[cfg(test)]

@@ -20,6 +20,9 @@ pub enum Error {
     /// methods at an unsupported Mach number or γ).
     #[error(transparent)]
     Gas(#[from] ahv_gas::Error),
+    /// The geometry could not be built or read (an invalid STL file).
+    #[error(transparent)]
+    Geometry(#[from] ahv_geometry::Error),
 }
 
 impl Error {

@@ -83,7 +83,10 @@ impl VehicleSource {
         let reference = reference_of(vehicle);
         reference.validate()?;
         let mesh = vehicle.mesh(&Deflections::default());
-        let names = aero_components(&mesh).into_iter().map(|c| (c.name, c.kind)).collect();
+        let names = aero_components(&mesh)
+            .into_iter()
+            .map(|c| (c.name, c.kind))
+            .collect();
         Ok(VehicleSource {
             vehicle: vehicle.clone(),
             reference,

@@ -219,7 +219,7 @@ impl Default for ReferenceConfig {
             s_m2: 0.2986,
             c_m: 0.3732,
             b_m: 0.8,
-            moment_ref_m: [1.9, 0.0, 0.0],
+            moment_ref_m: [2.1, 0.0, 0.0],
         }
     }
 }
@@ -336,8 +336,10 @@ accept_nonphysical_inertia = false  # with this set to true
 s_m2 = 0.2986                # S
 c_m = 0.3732                 # c_A (mean aerodynamic chord)
 b_m = 0.8                    # b_A
-moment_ref_m = [1.9, 0.0, 0.0]  # geometry frame; the fits' lever arms put the propulsive normal force
-                             # 1.6 m aft of it, and the afterbody pressure acts near x = 3.5 m
+moment_ref_m = [2.1, 0.0, 0.0]  # geometry frame (the aero engineer moved it from 1.9 m: with 2.1 m the
+                             # panel aero shows the paper's dCm/dalpha > 0 over Mach 5-7, alpha -2..10 deg;
+                             # the neutral point is near 1.92-2.08 m); the fits' lever arms suggest 1.6-1.9 m
+                             # (propulsive normal force 1.6 m aft of it, afterbody pressure near x = 3.5 m)
 
 [vehicle.mesh]
 target_panels = 5000         # approximate triangle count (the shape is faceted: forces converge at
