@@ -17,3 +17,12 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", py.get_type::<InputError>())?;
     Ok(())
 }
+
+/// Maps an `ahv-fit` error: bad input (terms, values, files) → `InputError`, the rest → `AhvError`.
+pub(crate) fn fit_error(e: ahv::fit::Error) -> PyErr {
+    if e.is_input_error() {
+        InputError::new_err(e.to_string())
+    } else {
+        AhvError::new_err(e.to_string())
+    }
+}

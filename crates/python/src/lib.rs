@@ -5,6 +5,7 @@
 #![allow(unsafe_code)]
 
 mod errors;
+mod fit;
 
 use pyo3::prelude::*;
 
@@ -13,5 +14,6 @@ use pyo3::prelude::*;
 fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
+    fit::register(m)?;
     Ok(())
 }

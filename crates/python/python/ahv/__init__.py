@@ -7,5 +7,18 @@ with the same numbers as the ``ahv`` command line. Angles are in degrees at this
 
 from ahv._ahv import *  # noqa: F401,F403
 from ahv._ahv import AhvError, ConfigError, InputError, __version__
+from ahv._ahv import Model, constrained_lstsq, design_matrix, fit, fit_terms, lstsq
 
-__all__ = ["AhvError", "ConfigError", "InputError", "__version__"]
+__all__ = [
+    "AhvError",
+    "ConfigError",
+    "InputError",
+    "__version__",
+    # fit
+    "Model",
+    "fit",
+    "lstsq",
+    "design_matrix",
+    "fit_terms",
+    "constrained_lstsq",
+]

@@ -1,0 +1,435 @@
+//! Python wrappers of `ahv-fit`: the model file (`Model`), the twelve fits (`fit`), the generic
+//! and constrained least squares. No numerics here; the GIL is released around every fit.
+
+use crate::errors::fit_error;
+use ahv::fit::{
+    ConstrainedOptions, Constraint, ConstraintKind, Design, FitOptions, FitSet, FitStatus, Lasso,
+    Model, ModelInputs, Readings, Table, TermList, VehicleData,
+};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::exceptions::PyRuntimeWarning;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::collections::BTreeMap;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+fn input(msg: impl Into<String>) -> PyErr {
+    crate::errors::InputError::new_err(msg.into())
+}
+
+/// JSON value → Python object (dict, list, str, float, int, bool, None).
+fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        serde_json::Value::Null => py.None().into_bound(py),
+        serde_json::Value::Bool(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        serde_json::Value::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) if !n.is_f64() => i.into_pyobject(py)?.into_any(),
+            (_, Some(f)) => f.into_pyobject(py)?.into_any(),
+            _ => py.None().into_bound(py),
+        },
+        serde_json::Value::String(s) => s.into_pyobject(py)?.into_any(),
+        serde_json::Value::Array(a) => {
+            let l = PyList::empty(py);
+            for x in a {
+                l.append(json_to_py(py, x)?)?;
+            }
+            l.into_any()
+        }
+        serde_json::Value::Object(o) => {
+            let d = PyDict::new(py);
+            for (k, x) in o {
+                d.set_item(k, json_to_py(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+/// A numeric column from a numpy array or any sequence of numbers.
+fn column(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {
+        return Ok(a.as_array().to_vec());
+    }
+    obj.extract::<Vec<f64>>()
+        .map_err(|_| input(format!("column {name:?}: expected a 1-D array of numbers")))
+}
+
+/// Reads a dict of columns into a table; with `ok_only`, keeps the rows whose `status` is "ok".
+fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
+    let status: Option<Vec<String>> = match d.get_item("status")? {
+        Some(s) => Some(
+            s.extract::<Vec<String>>()
+                .map_err(|_| input("column \"status\": expected a sequence of strings"))?,
+        ),
+        None => None,
+    };
+    let keep: Option<Vec<bool>> = if ok_only {
+        status.map(|s| s.iter().map(|x| x == "ok").collect())
+    } else {
+        None
+    };
+    let mut cols = BTreeMap::new();
+    for (k, v) in d.iter() {
+        let name: String = k
+            .extract()
+            .map_err(|_| input("table keys must be column names (str)"))?;
+        if name == "status" {
+            continue;
+        }
+        let mut c = column(&name, &v)?;
+        if let Some(keep) = &keep {
+            if keep.len() != c.len() {
+                return Err(input(format!(
+                    "column {name:?} has {} rows, status has {}",
+                    c.len(),
+                    keep.len()
+                )));
+            }
+            c = c
+                .into_iter()
+                .zip(keep)
+                .filter_map(|(x, k)| k.then_some(x))
+                .collect();
+        }
+        cols.insert(name, c);
+    }
+    Table::new(cols).map_err(fit_error)
+}
+
+fn design_from(a: &PyReadonlyArray2<'_, f64>) -> PyResult<Design> {
+    let v = a.as_array();
+    let (m, n) = (v.shape()[0], v.shape()[1]);
+    let mut data = Vec::with_capacity(m * n);
+    for i in 0..m {
+        for j in 0..n {
+            data.push(v[[i, j]]);
+        }
+    }
+    Design::new(m, n, data).map_err(fit_error)
+}
+
+fn warn_all(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    for w in warnings {
+        let msg = CString::new(w.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &py.get_type::<PyRuntimeWarning>(), &msg, 1)?;
+    }
+    Ok(())
+}
+
+fn lstsq_dict<'py>(
+    py: Python<'py>,
+    fit: &ahv::fit::LeastSquares,
+    terms: Option<Vec<String>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("coefficients", PyArray1::from_slice(py, &fit.coefficients))?;
+    if let Some(t) = terms {
+        d.set_item("terms", t)?;
+    }
+    d.set_item("rank", fit.rank)?;
+    d.set_item("singular_values", fit.singular_values.clone())?;
+    d.set_item("condition_number", fit.condition_number)?;
+    d.set_item("warnings", fit.warnings.clone())?;
+    d.set_item("rows", fit.stats.rows)?;
+    d.set_item("re_percent", fit.stats.re_percent)?;
+    d.set_item("max_abs_error", fit.stats.max_abs_error)?;
+    d.set_item("r2", fit.stats.r2)?;
+    d.set_item("cv_re_percent", fit.stats.cv_re_percent)?;
+    d.set_item("predicted", PyArray1::from_slice(py, &fit.predicted))?;
+    Ok(d)
+}
+
+/// An `ahv-model/1` model: vehicle data, the twelve coefficients of Eqs. 2-13, validity.
+#[pyclass(name = "Model", module = "ahv._ahv", frozen)]
+pub(crate) struct PyModel {
+    inner: Model,
+}
+
+#[pymethods]
+impl PyModel {
+    /// The paper's published model; keyword arguments are reading switches
+    /// (e.g. `Model.paper(c_de_alpha_phi=-0.0063557, c_le="ocr")`).
+    #[staticmethod]
+    #[pyo3(signature = (**readings))]
+    fn paper(readings: Option<&Bound<'_, PyDict>>) -> PyResult<PyModel> {
+        let mut r = Readings::default();
+        if let Some(d) = readings {
+            for (k, v) in d.iter() {
+                let name: String = k.extract()?;
+                let value: String = v.str()?.extract()?;
+                r.set(&name, &value).map_err(fit_error)?;
+            }
+        }
+        let inner = Model::paper(&r);
+        Python::attach(|py| warn_all(py, &inner.warnings))?;
+        Ok(PyModel { inner })
+    }
+
+    /// Loads a model file.
+    #[staticmethod]
+    fn load(path: PathBuf) -> PyResult<PyModel> {
+        Ok(PyModel {
+            inner: Model::load(&path).map_err(fit_error)?,
+        })
+    }
+
+    /// Parses a model from JSON text.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<PyModel> {
+        Ok(PyModel {
+            inner: Model::from_json_str(text).map_err(fit_error)?,
+        })
+    }
+
+    /// Saves the model file (atomically).
+    fn save(&self, path: PathBuf) -> PyResult<()> {
+        self.inner.save(&path).map_err(fit_error)
+    }
+
+    /// The model file as JSON text.
+    fn to_json(&self) -> String {
+        self.inner.to_json_string()
+    }
+
+    /// The model file as a dict (format, source, vehicle, validity, coefficients, ...).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v: serde_json::Value =
+            serde_json::from_str(&self.inner.to_json_string()).map_err(|e| input(e.to_string()))?;
+        json_to_py(py, &v)
+    }
+
+    /// Where the model comes from ("paper", "fit").
+    #[getter]
+    fn source(&self) -> String {
+        self.inner.source.clone()
+    }
+
+    /// Warnings attached to the model.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings.clone()
+    }
+
+    /// Vehicle data (s_m2, c_m, b_m, mass_kg, ix_kg_m2, ...).
+    #[getter]
+    fn vehicle<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v = serde_json::to_value(&self.inner.vehicle).map_err(|e| input(e.to_string()))?;
+        json_to_py(py, &v)
+    }
+
+    /// Evaluates every coefficient and the totals (c_lift, c_drag, c_pitch, c_thrust) at one
+    /// point; angles in degrees, altitude in km, phi = dT.
+    #[pyo3(signature = (*, mach, alpha_deg, altitude_km, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, phi=0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn eval<'py>(
+        &self,
+        py: Python<'py>,
+        mach: f64,
+        alpha_deg: f64,
+        altitude_km: f64,
+        beta_deg: f64,
+        de1_deg: f64,
+        de2_deg: f64,
+        dr_deg: f64,
+        phi: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let x = ModelInputs {
+            mach,
+            alpha_deg,
+            beta_deg,
+            de1_deg,
+            de2_deg,
+            dr_deg,
+            altitude_km,
+            phi,
+        };
+        let o = self.inner.try_eval(&x).map_err(fit_error)?;
+        let d = PyDict::new(py);
+        for (n, v) in o.as_pairs() {
+            d.set_item(n, v)?;
+        }
+        d.set_item("outside_validity", self.inner.validity.outside(&x))?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Model(source={:?})", self.inner.source)
+    }
+}
+
+/// The twelve fits of Eqs. 2-13 on an aero and an engine table (dicts of numpy columns named as
+/// the CSV columns of `ahv aero sweep` / `ahv engine sweep`; engine rows with status "ok" only).
+#[pyfunction]
+#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None))]
+fn fit(
+    py: Python<'_>,
+    aero_table: &Bound<'_, PyDict>,
+    engine_table: &Bound<'_, PyDict>,
+    folds: usize,
+    fits_toml: Option<String>,
+) -> PyResult<PyModel> {
+    let aero = read_table(aero_table, false)?;
+    let engine = read_table(engine_table, true)?;
+    let set = match fits_toml {
+        Some(t) => FitSet::from_toml_str(&t).map_err(fit_error)?,
+        None => FitSet::builtin(),
+    };
+    let opts = FitOptions {
+        folds,
+        ..Default::default()
+    };
+    let all = py
+        .detach(|| ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts))
+        .map_err(fit_error)?;
+    warn_all(py, &all.model.warnings)?;
+    Ok(PyModel { inner: all.model })
+}
+
+/// Weighted least squares on a design matrix (QR; minimum norm with a RuntimeWarning when
+/// rank-deficient). Returns coefficients, rank, singular_values, condition_number, warnings,
+/// rows, re_percent (Eq. 1), max_abs_error, r2, cv_re_percent, predicted.
+#[pyfunction]
+#[pyo3(signature = (design, target, *, weights=None, folds=0, rcond=None))]
+fn lstsq<'py>(
+    py: Python<'py>,
+    design: PyReadonlyArray2<'py, f64>,
+    target: &Bound<'py, PyAny>,
+    weights: Option<&Bound<'py, PyAny>>,
+    folds: usize,
+    rcond: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let a = design_from(&design)?;
+    let b = column("target", target)?;
+    let w = weights.map(|w| column("weights", w)).transpose()?;
+    let opts = FitOptions {
+        weights: w,
+        folds,
+        rcond,
+    };
+    let fit = py
+        .detach(|| ahv::fit::least_squares(&a, &b, &opts))
+        .map_err(fit_error)?;
+    warn_all(py, &fit.warnings)?;
+    lstsq_dict(py, &fit, None)
+}
+
+/// The design matrix of `terms` over a dict of columns (rows x terms).
+#[pyfunction]
+fn design_matrix<'py>(
+    py: Python<'py>,
+    data: &Bound<'py, PyDict>,
+    terms: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let t = read_table(data, false)?;
+    let list = TermList::parse_with(terms, &t.names()).map_err(fit_error)?;
+    let d = t.design(&list).map_err(fit_error)?;
+    let arr = PyArray1::from_vec(py, d.data).reshape([d.rows, d.cols])?;
+    Ok(arr.into_any())
+}
+
+/// The generic fit of `ahv fit --data --target --terms`: column `target` of a dict of columns on
+/// comma-separated `terms`.
+#[pyfunction]
+#[pyo3(signature = (data, target, terms, *, weights=None, folds=0))]
+fn fit_terms<'py>(
+    py: Python<'py>,
+    data: &Bound<'py, PyDict>,
+    target: &str,
+    terms: &str,
+    weights: Option<&Bound<'py, PyAny>>,
+    folds: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let t = read_table(data, false)?;
+    let w = weights.map(|w| column("weights", w)).transpose()?;
+    let opts = FitOptions {
+        weights: w,
+        folds,
+        rcond: None,
+    };
+    let (list, fit) = py
+        .detach(|| ahv::fit::fit_table(&t, target, terms, &opts))
+        .map_err(fit_error)?;
+    warn_all(py, &fit.warnings)?;
+    lstsq_dict(py, &fit, Some(list.texts()))
+}
+
+/// Least squares with linear constraints `(row, kind, rhs)` (kind "eq", "le" or "ge") and an
+/// optional L1 penalty `lasso_lambda` (on column-scaled coefficients; `unpenalized` term indices
+/// are free). Returns status ("solved", "infeasible", "not_converged"), coefficients (or None),
+/// active (constraint indices), max_violation, selected (terms kept), re_percent.
+#[pyfunction]
+#[pyo3(signature = (design, target, *, constraints=Vec::new(), lasso_lambda=None, unpenalized=Vec::new(), weights=None))]
+#[allow(clippy::too_many_arguments)]
+fn constrained_lstsq<'py>(
+    py: Python<'py>,
+    design: PyReadonlyArray2<'py, f64>,
+    target: &Bound<'py, PyAny>,
+    constraints: Vec<(Vec<f64>, String, f64)>,
+    lasso_lambda: Option<f64>,
+    unpenalized: Vec<usize>,
+    weights: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let a = design_from(&design)?;
+    let b = column("target", target)?;
+    let w = weights.map(|w| column("weights", w)).transpose()?;
+    let mut cs = Vec::new();
+    for (i, (row, kind, rhs)) in constraints.into_iter().enumerate() {
+        let kind = match kind.as_str() {
+            "eq" => ConstraintKind::Eq,
+            "le" => ConstraintKind::Le,
+            "ge" => ConstraintKind::Ge,
+            other => {
+                return Err(input(format!(
+                    "constraint {i}: kind {other:?}, expected \"eq\", \"le\" or \"ge\""
+                )));
+            }
+        };
+        cs.push(Constraint {
+            row,
+            kind,
+            rhs,
+            label: format!("constraint {i}"),
+        });
+    }
+    let opts = ConstrainedOptions {
+        weights: w,
+        constraints: cs,
+        lasso: lasso_lambda.map(|lambda| Lasso {
+            lambda,
+            unpenalized,
+        }),
+    };
+    let f = py
+        .detach(|| ahv::fit::constrained_least_squares(&a, &b, &opts))
+        .map_err(fit_error)?;
+    let d = PyDict::new(py);
+    d.set_item(
+        "status",
+        match f.status {
+            FitStatus::Solved => "solved",
+            FitStatus::Infeasible => "infeasible",
+            FitStatus::NotConverged => "not_converged",
+        },
+    )?;
+    match &f.coefficients {
+        Some(c) => d.set_item("coefficients", PyArray1::from_slice(py, c))?,
+        None => d.set_item("coefficients", py.None())?,
+    }
+    d.set_item("active", f.active.clone())?;
+    d.set_item("max_violation", f.max_violation)?;
+    d.set_item("selected", f.selected.clone())?;
+    d.set_item("re_percent", f.stats.as_ref().and_then(|s| s.re_percent))?;
+    Ok(d)
+}
+
+/// Registers the fit functions and the `Model` class.
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyModel>()?;
+    m.add_function(wrap_pyfunction!(fit, m)?)?;
+    m.add_function(wrap_pyfunction!(lstsq, m)?)?;
+    m.add_function(wrap_pyfunction!(design_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_terms, m)?)?;
+    m.add_function(wrap_pyfunction!(constrained_lstsq, m)?)?;
+    Ok(())
+}
