@@ -116,15 +116,16 @@ def test_constrained_fit_meets_its_constraints():
     r = ahv.constrained_lstsq(a, b, constraints=[([0, 1, 0], "le", 10.0)])
     assert r["status"] == "solved" and r["active"] == []
     assert np.array_equal(r["coefficients"], free)
-    # Active: x1 <= 1.5, x0 + x2 = 0.25, and the fitted value at (1, 1, 1) >= 3.
-    cons = [([0, 1, 0], "le", 1.5), ([1, 0, 1], "eq", 0.25), ([1, 1, 1], "ge", 1.8)]
+    # Active: x1 <= 1.5 and x0 + x2 = 0.25; the fitted value at (1, 1, 1) >= 1.6 stays inactive.
+    cons = [([0, 1, 0], "le", 1.5), ([1, 0, 1], "eq", 0.25), ([1, 1, 1], "ge", 1.6)]
     r = ahv.constrained_lstsq(a, b, constraints=cons)
     assert r["status"] == "solved"
     x = r["coefficients"]
     # clarabel's default feasibility tolerance is 1e-8 (scaled problem): allow 1e-7.
     assert x[1] <= 1.5 + 1e-7
     assert abs(x[0] + x[2] - 0.25) <= 1e-7
-    assert x.sum() >= 1.8 - 1e-7
+    assert x.sum() >= 1.6 - 1e-7
+    assert r["active"] == [0, 1]
     assert r["max_violation"] <= 1e-7
     # KKT check against an independent solve of the equality-constrained problem with x1 = 1.5
     # (the active set reported), by numpy.

@@ -8,11 +8,12 @@ class InputError(AhvError): ...
 
 # --- fit ---
 from os import PathLike
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping, Sequence, final
 
 import numpy as np
 import numpy.typing as npt
 
+@final
 class Model:
     @staticmethod
     def paper(**readings: Any) -> Model: ...
