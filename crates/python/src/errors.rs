@@ -53,3 +53,12 @@ pub(crate) fn geometry_error(e: ahv::geometry::Error) -> PyErr {
         other => InputError::new_err(other.to_string()),
     }
 }
+
+/// Maps an `ahv-fit` error: bad input (terms, values, files) → `InputError`, the rest → `AhvError`.
+pub(crate) fn fit_error(e: ahv::fit::Error) -> PyErr {
+    if e.is_input_error() {
+        InputError::new_err(e.to_string())
+    } else {
+        AhvError::new_err(e.to_string())
+    }
+}

@@ -7,6 +7,7 @@
 mod errors;
 mod gas;
 mod geometry;
+mod fit;
 
 use pyo3::prelude::*;
 
@@ -17,5 +18,6 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     gas::register(m)?;
     geometry::register(m)?;
+    fit::register(m)?;
     Ok(())
 }
