@@ -7,7 +7,7 @@ use clap::Args;
 /// Arguments of `ahv atmosphere`.
 #[derive(Args)]
 #[command(
-    long_about = "US Standard Atmosphere 1976 at one geometric altitude (0 to 86 km): temperature [K], \
+    after_help = "US Standard Atmosphere 1976 at one geometric altitude (0 to 86 km): temperature [K], \
 pressure [Pa], density [kg/m3] and speed of sound [m/s].\n\n\
 Examples:\n  ahv atmosphere --altitude-km 24.4\n  ahv atmosphere --altitude-km 30 --json"
 )]

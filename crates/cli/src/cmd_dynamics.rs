@@ -93,7 +93,7 @@ fn dyn_err(e: ahv::dynamics::Error) -> anyhow::Error {
 /// Arguments of `ahv trim`.
 #[derive(Args)]
 #[command(
-    long_about = "Level, wings-level cruise trim of a model file, all axes at once (Levenberg-Marquardt \
+    after_help = "Level, wings-level cruise trim of a model file, all axes at once (Levenberg-Marquardt \
 with bounds and multi-start). Prints status (trimmed, no_equilibrium, limit_alpha, limit_elevator, \
 limit_throttle, not_converged), alpha_deg, de_deg (de1 = de2), phi (throttle), mach, dynamic_pressure_pa, \
 heating_w_m2, residual and other_equilibria. Limits: alpha -2..10 deg, elevons -20..20 deg, phi 0..1. \
@@ -189,7 +189,7 @@ pub(crate) fn run_trim(a: TrimArgs) -> Result<()> {
 /// Arguments of `ahv corridor`.
 #[derive(Args)]
 #[command(
-    long_about = "Flight corridor (paper section 5.2, Eqs. 44-50) over a speed x altitude grid: at each \
+    after_help = "Flight corridor (paper section 5.2, Eqs. 44-50) over a speed x altitude grid: at each \
 point the level trim, then the elevon (Eqs. 44-45), throttle (46) and alpha (47) limits, the Mach range of \
 the model (48), q <= 9e4 Pa (49) and heating <= 7.9e5 W/m2 (50). One CSV row per grid point (speed \
 outermost). --plot draws Fig. 7 with one boundary line per constraint. --check V,H (repeatable) or \
@@ -407,7 +407,7 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
 /// Arguments of `ahv linearize`.
 #[derive(Args)]
 #[command(
-    long_about = "Linearize the 6-DOF model about the level trim by central differences: A (12x12), \
+    after_help = "Linearize the 6-DOF model about the level trim by central differences: A (12x12), \
 B (12x4), eigenvalues (faer) and named modes (short_period, phugoid, height, dutch_roll, roll, spiral, \
 neutral). States: v_m_s, mu_rad, chi_rad, radius_m, longitude_rad, latitude_rad, p_rad_s, q_rad_s, r_rad_s, \
 phi_rad, theta_rad, psi_rad; inputs: de1_rad, de2_rad, dr_rad, phi.\n\nExample:\n  ahv linearize --model \
@@ -471,7 +471,7 @@ pub(crate) fn run_linearize(a: LinearizeArgs) -> Result<()> {
 /// Arguments of `ahv simulate`.
 #[derive(Args)]
 #[command(
-    long_about = "Simulate the 6-DOF model (Eqs. 18-32) from the level trim with fixed-step RK4 and \
+    after_help = "Simulate the 6-DOF model (Eqs. 18-32) from the level trim with fixed-step RK4 and \
 write an MCAP log for Foxglove: /ahv/state (JSON, schema ahv.State), /tf (foxglove.FrameTransform), \
 /location (foxglove.LocationFix). The airframe is statically unstable (short period ~ +5.5 1/s): with \
 --controller none it diverges within seconds and the log ends where the run stopped (status \
