@@ -357,8 +357,8 @@ fn segments(lo: f64, hi: f64, breaks: &[f64], fold: Option<f64>) -> Vec<(f64, f6
 }
 
 /// Per-Mach constants and tables of every method. Build once per free-stream Mach number
-/// (about 3000 relation evaluations, well under a millisecond in release builds); the
-/// Taylor–Maccoll table of `tangent-cone-exact` is built on first use (tens of milliseconds).
+/// (about 3000 relation evaluations, a few milliseconds in release builds); the
+/// Taylor–Maccoll table of `tangent-cone-exact` is built on first use (about 0.1 s).
 #[derive(Debug)]
 pub struct MachConstants {
     mach: f64,
