@@ -1,6 +1,7 @@
 """Type stubs for the ahv._ahv extension module (checked with mypy.stubtest)."""
 
 __version__: str
+__all__: list[str]
 
 class AhvError(Exception): ...
 class ConfigError(AhvError): ...
