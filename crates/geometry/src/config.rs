@@ -28,23 +28,23 @@ pub enum Airfoil {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WingConfig {
-    /// L_wingroot: root chord [m].
+    /// L_wingroot: root chord (m).
     pub root_chord_m: f64,
-    /// L_wingtip: tip chord [m].
+    /// L_wingtip: tip chord (m).
     pub tip_chord_m: f64,
-    /// L_wingspan: span of one wing, root to tip [m].
+    /// L_wingspan: span of one wing, root to tip (m).
     pub span_m: f64,
-    /// theta_sweepback: leading-edge sweep [deg].
+    /// theta_sweepback: leading-edge sweep (deg).
     pub sweep_le_deg: f64,
     /// c_wingthickness: thickness ratio t/c.
     pub thickness_ratio: f64,
     /// Airfoil shape.
     pub airfoil: Airfoil,
-    /// x of the root leading edge [m] (geometry frame).
+    /// x of the root leading edge (m) (geometry frame).
     pub root_le_x_m: f64,
-    /// z of the wing chord plane [m] (geometry frame).
+    /// z of the wing chord plane (m) (geometry frame).
     pub root_z_m: f64,
-    /// Gap between the body side and the wing root face [m] (the wing is a closed body of its own).
+    /// Gap between the body side and the wing root face (m) (the wing is a closed body of its own).
     pub root_gap_m: f64,
     /// Hinge line position as a fraction of the root chord from the root leading edge.
     pub hinge_chord_fraction: f64,
@@ -54,21 +54,21 @@ pub struct WingConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TailConfig {
-    /// Root chord [m].
+    /// Root chord (m).
     pub root_chord_m: f64,
-    /// Tip chord [m].
+    /// Tip chord (m).
     pub tip_chord_m: f64,
-    /// Height, root to tip [m].
+    /// Height, root to tip (m).
     pub height_m: f64,
-    /// Leading-edge sweep [deg].
+    /// Leading-edge sweep (deg).
     pub sweep_le_deg: f64,
     /// Thickness ratio t/c.
     pub thickness_ratio: f64,
     /// Airfoil shape.
     pub airfoil: Airfoil,
-    /// x of the root leading edge [m].
+    /// x of the root leading edge (m).
     pub root_le_x_m: f64,
-    /// Gap between the upper surface and the tail root face [m].
+    /// Gap between the upper surface and the tail root face (m).
     pub root_gap_m: f64,
     /// Hinge line (parallel to z) as a fraction of the root chord from the root leading edge.
     pub hinge_chord_fraction: f64,
@@ -78,15 +78,15 @@ pub struct TailConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MassConfig {
-    /// m [kg].
+    /// m (kg).
     pub mass_kg: f64,
-    /// I_x [kg m²] (body axes).
+    /// I_x (kg m²) (body axes).
     pub ix_kg_m2: f64,
-    /// I_y [kg m²].
+    /// I_y (kg m²).
     pub iy_kg_m2: f64,
-    /// I_z [kg m²].
+    /// I_z (kg m²).
     pub iz_kg_m2: f64,
-    /// I_xz [kg m²] (product of inertia, J = [[Ix, 0, −Ixz], [0, Iy, 0], [−Ixz, 0, Iz]]).
+    /// I_xz (kg m²) (product of inertia, J = [[Ix, 0, −Ixz], [0, Iy, 0], [−Ixz, 0, Iz]]).
     pub ixz_kg_m2: f64,
     /// Accept an inertia matrix that is not positive definite or breaks the triangle
     /// inequalities (needed for Table 2's printed I_xz = 430).
@@ -97,13 +97,13 @@ pub struct MassConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ReferenceConfig {
-    /// S: reference area [m²].
+    /// S: reference area (m²).
     pub s_m2: f64,
-    /// c_A: reference length (mean aerodynamic chord) [m].
+    /// c_A: reference length (mean aerodynamic chord) (m).
     pub c_m: f64,
-    /// b_A: lateral reference length [m].
+    /// b_A: lateral reference length (m).
     pub b_m: f64,
-    /// Moment reference point = centre of mass, geometry frame [m].
+    /// Moment reference point = centre of mass, geometry frame (m).
     pub moment_ref_m: [f64; 3],
 }
 
@@ -119,19 +119,19 @@ pub struct MeshConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct VehicleConfig {
-    /// L_body: body length [m].
+    /// L_body: body length (m).
     pub l_body_m: f64,
-    /// W_body: body width [m].
+    /// W_body: body width (m).
     pub w_body_m: f64,
-    /// H_upsurface: height of the upper surface above the nose tip [m].
+    /// H_upsurface: height of the upper surface above the nose tip (m).
     pub h_upsurface_m: f64,
-    /// W_engine: engine width [m].
+    /// W_engine: engine width (m).
     pub w_engine_m: f64,
-    /// y_engine: z of the engine bottom (cowl outer surface) [m].
+    /// y_engine: z of the engine bottom (cowl outer surface) (m).
     pub y_engine_m: f64,
-    /// delta1_forebody: inclination of ramp 1 [deg].
+    /// delta1_forebody: inclination of ramp 1 (deg).
     pub delta1_forebody_deg: f64,
-    /// delta2_forebody: absolute inclination of ramp 2 [deg].
+    /// delta2_forebody: absolute inclination of ramp 2 (deg).
     pub delta2_forebody_deg: f64,
     /// x1_forebody: end of ramp 1 (fraction of L_body).
     pub x1_forebody: f64,
@@ -139,7 +139,7 @@ pub struct VehicleConfig {
     pub x2_forebody: f64,
     /// x_nozzle: start of the afterbody ramp (fraction of L_body).
     pub x_nozzle: f64,
-    /// delta_outernozzle: afterbody ramp inclination [deg].
+    /// delta_outernozzle: afterbody ramp inclination (deg).
     pub delta_outernozzle_deg: f64,
     /// x1_engine: cowl lip (fraction of L_body).
     pub x1_engine: f64,
@@ -147,13 +147,13 @@ pub struct VehicleConfig {
     pub x2_engine: f64,
     /// End of the upper-surface nose wedge (fraction of L_body).
     pub x_upper: f64,
-    /// Cowl thickness [m].
+    /// Cowl thickness (m).
     pub cowl_thickness_m: f64,
-    /// Engine side-wall thickness [m].
+    /// Engine side-wall thickness (m).
     pub engine_wall_thickness_m: f64,
-    /// Chamfer angle of the cowl and side-wall leading and trailing edges [deg].
+    /// Chamfer angle of the cowl and side-wall leading and trailing edges (deg).
     pub engine_lip_angle_deg: f64,
-    /// Nose radius used by stagnation heating correlations [m].
+    /// Nose radius used by stagnation heating correlations (m).
     pub nose_radius_m: f64,
     /// The two all-moving wings.
     pub wing: WingConfig,

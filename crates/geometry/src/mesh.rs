@@ -24,11 +24,11 @@ use crate::vehicle::{LiftingSurface, Vehicle};
 /// is trailing edge down. Positive δr is trailing edge to port (nose-left yawing moment).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Deflections {
-    /// Port wing, trailing edge down positive [rad].
+    /// Port wing, trailing edge down positive (rad).
     pub de1_rad: f64,
-    /// Starboard wing, trailing edge down positive [rad].
+    /// Starboard wing, trailing edge down positive (rad).
     pub de2_rad: f64,
-    /// Vertical tail, trailing edge to port positive [rad].
+    /// Vertical tail, trailing edge to port positive (rad).
     pub dr_rad: f64,
 }
 
@@ -120,18 +120,18 @@ pub struct Patch {
     pub ni: usize,
     /// Points along j.
     pub nj: usize,
-    /// Grid points, geometry frame [m].
+    /// Grid points, geometry frame (m).
     pub points: Vec<Vector3<f64>>,
 }
 
 /// One triangular panel.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Panel {
-    /// Centroid, geometry frame [m].
+    /// Centroid, geometry frame (m).
     pub centroid_m: Vector3<f64>,
     /// Outward unit normal, geometry frame.
     pub normal: Vector3<f64>,
-    /// Area [m²].
+    /// Area (m²).
     pub area_m2: f64,
     /// Index into [`Mesh::components`].
     pub component: usize,
@@ -149,12 +149,12 @@ pub struct Mesh {
     pub components: Vec<Component>,
     /// Structured patches (PLOT3D blocks).
     pub patches: Vec<Patch>,
-    /// Welded vertices [m].
+    /// Welded vertices (m).
     pub vertices: Vec<Vector3<f64>>,
     /// Triangles as vertex indices, wound counter-clockwise seen from outside.
     pub triangles: Vec<[usize; 3]>,
     /// Enclosed volume from the construction's cross-section areas (independent of the
-    /// triangles; equals [`Mesh::volume_m3`] for a correct mesh) [m³]. `None` for STL meshes.
+    /// triangles; equals [`Mesh::volume_m3`] for a correct mesh) (m³). `None` for STL meshes.
     pub section_volume_m3: Option<f64>,
 }
 
@@ -866,7 +866,7 @@ pub(crate) fn make_panel(
 }
 
 impl Mesh {
-    /// Σ A n over all panels [m²] (zero for a closed surface).
+    /// Σ A n over all panels (m²) (zero for a closed surface).
     pub fn vector_area(&self) -> Vector3<f64> {
         self.triangles
             .iter()
@@ -882,7 +882,7 @@ impl Mesh {
     }
 
     /// Enclosed volume by the divergence theorem, Σ (a − o)·((b − o) × (c − o))/6 with o the
-    /// bounding-box centre [m³]. Positive for outward winding.
+    /// bounding-box centre (m³). Positive for outward winding.
     pub fn volume_m3(&self) -> f64 {
         let (lo, hi) = self.bounding_box();
         let o = 0.5 * (lo + hi);
@@ -899,12 +899,12 @@ impl Mesh {
             .sum()
     }
 
-    /// Total surface area (all panels) [m²].
+    /// Total surface area (all panels) (m²).
     pub fn wetted_area_m2(&self) -> f64 {
         self.panels.iter().map(|p| p.area_m2).sum()
     }
 
-    /// Axis-aligned bounding box (min, max) of the vertices [m].
+    /// Axis-aligned bounding box (min, max) of the vertices (m).
     pub fn bounding_box(&self) -> (Vector3<f64>, Vector3<f64>) {
         let mut lo = Vector3::repeat(f64::INFINITY);
         let mut hi = Vector3::repeat(f64::NEG_INFINITY);

@@ -10,17 +10,17 @@ use crate::vehicle::Vehicle;
 /// The summary written as `geometry.json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GeometrySummary {
-    /// x extent of the mesh [m].
+    /// x extent of the mesh (m).
     pub length_m: f64,
-    /// y extent (wing tip to wing tip) [m].
+    /// y extent (wing tip to wing tip) (m).
     pub span_m: f64,
-    /// z extent (engine bottom to the tail tip) [m].
+    /// z extent (engine bottom to the tail tip) (m).
     pub height_m: f64,
-    /// Enclosed volume (cross-section construction; equals the divergence-theorem volume) [m³].
+    /// Enclosed volume (cross-section construction; equals the divergence-theorem volume) (m³).
     pub volume_m3: f64,
-    /// Total surface area of all panels [m²].
+    /// Total surface area of all panels (m²).
     pub wetted_area_m2: f64,
-    /// Body rectangle plus both wings, projected on x-y (undeflected) [m²].
+    /// Body rectangle plus both wings, projected on x-y (undeflected) (m²).
     pub planform_area_m2: f64,
     /// Number of triangular panels.
     pub panel_count: usize,
@@ -30,19 +30,19 @@ pub struct GeometrySummary {
     pub components: BTreeMap<String, usize>,
     /// Component name → Fig. 2 system (`aerodynamic`, `propulsion`).
     pub systems: BTreeMap<String, String>,
-    /// Bounding box minimum (geometry frame) [m].
+    /// Bounding box minimum (geometry frame) (m).
     pub bbox_min_m: [f64; 3],
-    /// Bounding box maximum [m].
+    /// Bounding box maximum (m).
     pub bbox_max_m: [f64; 3],
-    /// Σ A n (zero to rounding for the closed surface) [m²].
+    /// Σ A n (zero to rounding for the closed surface) (m²).
     pub vector_area_m2: [f64; 3],
-    /// Reference area S [m²].
+    /// Reference area S (m²).
     pub s_ref_m2: f64,
-    /// Reference length c_A [m].
+    /// Reference length c_A (m).
     pub c_ref_m: f64,
-    /// Lateral reference length b_A [m].
+    /// Lateral reference length b_A (m).
     pub b_ref_m: f64,
-    /// Moment reference point [m].
+    /// Moment reference point (m).
     pub moment_ref_m: [f64; 3],
 }
 

@@ -8,69 +8,69 @@ use crate::error::{Error, Problem, Result};
 /// Aerodynamic reference quantities (Table 2) and the moment reference point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Reference {
-    /// Reference area S [m²].
+    /// Reference area S (m²).
     pub s_m2: f64,
-    /// Reference length c_A [m] (pitching moments).
+    /// Reference length c_A (m) (pitching moments).
     pub c_m: f64,
-    /// Lateral reference length b_A [m] (rolling and yawing moments).
+    /// Lateral reference length b_A (m) (rolling and yawing moments).
     pub b_m: f64,
-    /// Moment reference point (centre of mass) in the geometry frame [m].
+    /// Moment reference point (centre of mass) in the geometry frame (m).
     pub moment_ref_m: Vector3<f64>,
 }
 
 /// Mass properties (Table 2), body axes x forward, y starboard, z down.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MassProperties {
-    /// Mass [kg].
+    /// Mass (kg).
     pub mass_kg: f64,
-    /// I_x [kg m²].
+    /// I_x (kg m²).
     pub ix_kg_m2: f64,
-    /// I_y [kg m²].
+    /// I_y (kg m²).
     pub iy_kg_m2: f64,
-    /// I_z [kg m²].
+    /// I_z (kg m²).
     pub iz_kg_m2: f64,
-    /// I_xz [kg m²]; J = [[Ix, 0, −Ixz], [0, Iy, 0], [−Ixz, 0, Iz]].
+    /// I_xz (kg m²); J = [[Ix, 0, −Ixz], [0, Iy, 0], [−Ixz, 0, Iz]].
     pub ixz_kg_m2: f64,
 }
 
 /// A trapezoidal lifting surface (one wing or the tail), validated, SI and radians.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LiftingSurface {
-    /// Root chord [m].
+    /// Root chord (m).
     pub root_chord_m: f64,
-    /// Tip chord [m].
+    /// Tip chord (m).
     pub tip_chord_m: f64,
-    /// Span (wing: root to tip along y; tail: height along z) [m].
+    /// Span (wing: root to tip along y; tail: height along z) (m).
     pub span_m: f64,
-    /// Leading-edge sweep [rad].
+    /// Leading-edge sweep (rad).
     pub sweep_le_rad: f64,
     /// Thickness ratio t/c.
     pub thickness_ratio: f64,
     /// Airfoil.
     pub airfoil: Airfoil,
-    /// x of the root leading edge [m].
+    /// x of the root leading edge (m).
     pub root_le_x_m: f64,
-    /// Wing: |y| of the root face; tail: z of the root face [m].
+    /// Wing: |y| of the root face; tail: z of the root face (m).
     pub root_station_m: f64,
-    /// Wing: z of the chord plane; tail: y of the chord plane (0) [m].
+    /// Wing: z of the chord plane; tail: y of the chord plane (0) (m).
     pub chord_plane_m: f64,
-    /// x of the hinge line [m] (wing: parallel to y through z = chord plane; tail: parallel to z
+    /// x of the hinge line (m) (wing: parallel to y through z = chord plane; tail: parallel to z
     /// through y = 0).
     pub hinge_x_m: f64,
 }
 
 impl LiftingSurface {
-    /// Planform area of one surface [m²].
+    /// Planform area of one surface (m²).
     pub fn area_m2(&self) -> f64 {
         0.5 * (self.root_chord_m + self.tip_chord_m) * self.span_m
     }
 
-    /// Chord at spanwise fraction `eta` ∈ [0, 1] [m].
+    /// Chord at spanwise fraction `eta` ∈ [0, 1] (m).
     pub fn chord_m(&self, eta: f64) -> f64 {
         self.root_chord_m + (self.tip_chord_m - self.root_chord_m) * eta
     }
 
-    /// Leading-edge x offset from the root leading edge at spanwise fraction `eta` [m].
+    /// Leading-edge x offset from the root leading edge at spanwise fraction `eta` (m).
     pub fn le_offset_m(&self, eta: f64) -> f64 {
         eta * self.span_m * self.sweep_le_rad.tan()
     }
@@ -85,7 +85,7 @@ impl LiftingSurface {
         .max(0.0)
     }
 
-    /// Mean aerodynamic chord of the trapezoid [m].
+    /// Mean aerodynamic chord of the trapezoid (m).
     pub fn mac_m(&self) -> f64 {
         let (cr, ct) = (self.root_chord_m, self.tip_chord_m);
         2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct)
@@ -674,35 +674,35 @@ impl Vehicle {
         &self.mass
     }
 
-    /// L_body [m].
+    /// L_body (m).
     pub fn length_m(&self) -> f64 {
         self.length_m
     }
-    /// W_body [m].
+    /// W_body (m).
     pub fn width_m(&self) -> f64 {
         self.width_m
     }
-    /// H_upsurface: z of the flat upper surface [m].
+    /// H_upsurface: z of the flat upper surface (m).
     pub fn h_upsurface_m(&self) -> f64 {
         self.h_upsurface_m
     }
-    /// W_engine: outer engine width [m].
+    /// W_engine: outer engine width (m).
     pub fn w_engine_m(&self) -> f64 {
         self.w_engine_m
     }
-    /// y_engine: z of the engine bottom (cowl outer face) [m].
+    /// y_engine: z of the engine bottom (cowl outer face) (m).
     pub fn y_engine_m(&self) -> f64 {
         self.z_engine_m
     }
-    /// delta1_forebody: ramp 1 inclination [rad].
+    /// delta1_forebody: ramp 1 inclination (rad).
     pub fn delta1_forebody_rad(&self) -> f64 {
         self.delta1_rad
     }
-    /// delta2_forebody: ramp 2 absolute inclination [rad].
+    /// delta2_forebody: ramp 2 absolute inclination (rad).
     pub fn delta2_forebody_rad(&self) -> f64 {
         self.delta2_rad
     }
-    /// delta_outernozzle: afterbody ramp inclination from the x axis [rad].
+    /// delta_outernozzle: afterbody ramp inclination from the x axis (rad).
     pub fn delta_outernozzle_rad(&self) -> f64 {
         self.delta_nozzle_rad
     }
@@ -710,7 +710,7 @@ impl Vehicle {
     pub fn x1_forebody(&self) -> f64 {
         self.x1_forebody
     }
-    /// x1_forebody · L [m].
+    /// x1_forebody · L (m).
     pub fn x1_forebody_m(&self) -> f64 {
         self.x1_forebody * self.length_m
     }
@@ -718,7 +718,7 @@ impl Vehicle {
     pub fn x2_forebody(&self) -> f64 {
         self.x2_forebody
     }
-    /// x2_forebody · L [m].
+    /// x2_forebody · L (m).
     pub fn x2_forebody_m(&self) -> f64 {
         self.x2_forebody * self.length_m
     }
@@ -726,7 +726,7 @@ impl Vehicle {
     pub fn x_nozzle(&self) -> f64 {
         self.x_nozzle
     }
-    /// x_nozzle · L [m].
+    /// x_nozzle · L (m).
     pub fn x_nozzle_m(&self) -> f64 {
         self.x_nozzle * self.length_m
     }
@@ -734,7 +734,7 @@ impl Vehicle {
     pub fn x1_engine(&self) -> f64 {
         self.x1_engine
     }
-    /// x1_engine · L [m].
+    /// x1_engine · L (m).
     pub fn x1_engine_m(&self) -> f64 {
         self.x1_engine * self.length_m
     }
@@ -742,7 +742,7 @@ impl Vehicle {
     pub fn x2_engine(&self) -> f64 {
         self.x2_engine
     }
-    /// x2_engine · L [m].
+    /// x2_engine · L (m).
     pub fn x2_engine_m(&self) -> f64 {
         self.x2_engine * self.length_m
     }
@@ -750,31 +750,31 @@ impl Vehicle {
     pub fn x_upper(&self) -> f64 {
         self.x_upper
     }
-    /// Cowl thickness [m].
+    /// Cowl thickness (m).
     pub fn cowl_thickness_m(&self) -> f64 {
         self.cowl_thickness_m
     }
-    /// Engine side-wall thickness [m].
+    /// Engine side-wall thickness (m).
     pub fn engine_wall_thickness_m(&self) -> f64 {
         self.wall_thickness_m
     }
-    /// Chamfer angle of the engine lips and trailing edges [rad].
+    /// Chamfer angle of the engine lips and trailing edges (rad).
     pub fn engine_lip_angle_rad(&self) -> f64 {
         self.lip_angle_rad
     }
-    /// Length of the lip chamfer along x [m]: max(cowl, wall thickness) / tan(lip angle).
+    /// Length of the lip chamfer along x (m): max(cowl, wall thickness) / tan(lip angle).
     pub fn engine_lip_length_m(&self) -> f64 {
         self.cowl_thickness_m.max(self.wall_thickness_m) / self.lip_angle_rad.tan()
     }
-    /// z of the cowl inner face (the engine channel floor) [m].
+    /// z of the cowl inner face (the engine channel floor) (m).
     pub fn cowl_inner_z_m(&self) -> f64 {
         self.z_engine_m + self.cowl_thickness_m
     }
-    /// Inner width of the engine channel (between the side-wall inner faces) [m].
+    /// Inner width of the engine channel (between the side-wall inner faces) (m).
     pub fn channel_width_m(&self) -> f64 {
         self.w_engine_m - 2.0 * self.wall_thickness_m
     }
-    /// Nose radius for heating correlations [m].
+    /// Nose radius for heating correlations (m).
     pub fn nose_radius_m(&self) -> f64 {
         self.nose_radius_m
     }
@@ -791,7 +791,7 @@ impl Vehicle {
         self.target_panels
     }
 
-    /// z of the body lower surface at x [m] (ramp 1, ramp 2, flat engine ceiling, afterbody
+    /// z of the body lower surface at x (m) (ramp 1, ramp 2, flat engine ceiling, afterbody
     /// ramp; piecewise linear; x outside [0, L] is clamped).
     pub fn lower_surface_z_m(&self, x_m: f64) -> f64 {
         let x = x_m.clamp(0.0, self.length_m);
@@ -807,13 +807,13 @@ impl Vehicle {
         )
     }
 
-    /// z of the body upper surface at x [m] (nose wedge to `x_upper`, then flat).
+    /// z of the body upper surface at x (m) (nose wedge to `x_upper`, then flat).
     pub fn upper_surface_z_m(&self, x_m: f64) -> f64 {
         let x = x_m.clamp(0.0, self.length_m);
         self.h_upsurface_m * (x / (self.x_upper * self.length_m)).min(1.0)
     }
 
-    /// Planform area (projection on the x-y plane): the body rectangle plus both wings [m²].
+    /// Planform area (projection on the x-y plane): the body rectangle plus both wings (m²).
     pub fn planform_area_m2(&self) -> f64 {
         self.length_m * self.width_m + 2.0 * self.wing.area_m2()
     }
