@@ -32,3 +32,33 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", py.get_type::<InputError>())?;
     Ok(())
 }
+
+/// `ahv-gas` errors (bad input only) → `InputError`.
+pub(crate) fn gas_error(e: ahv::gas::Error) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// An unknown pressure-method name → `InputError`.
+pub(crate) fn method_error(e: ahv::aero::methods::UnknownMethod) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// `ahv-geometry` errors: invalid or unparsable configurations → `ConfigError` (every problem
+/// in the message), unreadable STL → `InputError`.
+pub(crate) fn geometry_error(e: ahv::geometry::Error) -> PyErr {
+    match e {
+        ahv::geometry::Error::Invalid(_) | ahv::geometry::Error::Toml(_) => {
+            ConfigError::new_err(e.to_string())
+        }
+        other => InputError::new_err(other.to_string()),
+    }
+}
+
+/// Maps an `ahv-fit` error: bad input (terms, values, files) → `InputError`, the rest → `AhvError`.
+pub(crate) fn fit_error(e: ahv::fit::Error) -> PyErr {
+    if e.is_input_error() {
+        InputError::new_err(e.to_string())
+    } else {
+        AhvError::new_err(e.to_string())
+    }
+}
