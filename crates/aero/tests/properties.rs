@@ -43,6 +43,30 @@ proptest! {
     }
 
     #[test]
+    fn vehicle_finite_everywhere(
+        mach in 1.1f64..30.0,
+        alpha in -90.0f64..90.0,
+        beta in -90.0f64..90.0,
+        de1 in -45.0f64..45.0,
+        de2 in -45.0f64..45.0,
+        dr in -45.0f64..45.0,
+    ) {
+        // The default vehicle with the paper's method mix: finite coefficients, fallbacks
+        // counted (bounded by the panel count), never a panic.
+        let source = ahv_aero::cases::bench_vehicle(2000).unwrap();
+        let l = laws(&source);
+        let c = Condition { mach, alpha_rad: alpha.to_radians(), beta_rad: beta.to_radians() };
+        let d = DeflectionsRad { de1_rad: de1.to_radians(), de2_rad: de2.to_radians(), dr_rad: dr.to_radians() };
+        let p = point_with(&source, &l, &c, &d).unwrap();
+        prop_assert!(p.total.is_finite(), "{:?}", p.total);
+        for (name, comp) in &p.components {
+            prop_assert!(comp.is_finite(), "{name}: {comp:?}");
+        }
+        let panels: usize = source.components(&d).unwrap().iter().map(|c| c.panels.len()).sum();
+        prop_assert!(p.fallback_panels <= panels);
+    }
+
+    #[test]
     fn mirror_symmetry(
         mach in 2.0f64..20.0,
         alpha in -30.0f64..30.0,
