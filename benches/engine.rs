@@ -1,8 +1,60 @@
-//! Criterion benches for the engine area (figures in the README). Filled in by its issue.
+//! Criterion benches for the engine area: engine evaluations per second, one point and sweeps on
+//! a 1-thread and a 2-thread pool (target ≥ 1e5 evaluations/s on 2 threads, issue 4).
+//! Short runs: `cargo bench --bench engine -- --warm-up-time 1 --measurement-time 2`.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use ahv::scramjet::{Engine, EngineConfig, EngineGeometry, SweepAxes, cases, sweep};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
 
-fn placeholder(_c: &mut Criterion) {}
+fn axes() -> SweepAxes {
+    // Table 3 ranges, 2 000 points: 5 × 8 × 2 × 5 × 5, a mix of ok and choked rows.
+    SweepAxes {
+        mach: vec![5.0, 5.5, 6.0, 6.5, 7.0],
+        alpha_rad: (0..8)
+            .map(|k| (-2.0 + 1.5 * k as f64).to_radians())
+            .collect(),
+        beta_rad: vec![0.0, 0.05],
+        altitude_m: vec![25e3, 27.5e3, 30e3, 32.5e3, 35e3],
+        phi: vec![0.0, 0.1, 0.2, 0.3, 0.5],
+    }
+}
 
-criterion_group!(benches, placeholder);
+fn engine_benches(c: &mut Criterion) {
+    let engine = Engine::new(EngineGeometry::default(), EngineConfig::default()).unwrap();
+    let mut g = c.benchmark_group("engine_point");
+    g.throughput(Throughput::Elements(1));
+    let s = cases::chain_state();
+    g.bench_function("rayleigh_prandtl_meyer", |b| {
+        b.iter(|| engine.point(black_box(&s)).unwrap())
+    });
+    let shapiro = Engine::new(
+        EngineGeometry::default(),
+        EngineConfig {
+            combustor: ahv::scramjet::CombustorModel::Shapiro,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    g.bench_function("shapiro_200_steps", |b| {
+        b.iter(|| shapiro.point(black_box(&s)).unwrap())
+    });
+    g.finish();
+
+    let ax = axes();
+    let mut g = c.benchmark_group("engine_sweep");
+    g.throughput(Throughput::Elements(ax.len() as u64));
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let name = if threads == 1 { "seq" } else { "rayon_2" };
+        g.bench_function(name, |b| {
+            b.iter(|| pool.install(|| sweep(&engine, black_box(&ax)).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, engine_benches);
 criterion_main!(benches);

@@ -1,7 +1,8 @@
 //! The whole-file configuration: one TOML document with a section per crate.
 //!
 //! `[vehicle]` ([`ahv_geometry::VehicleConfig`]) is the vehicle of the paper's Tables 1–2 and
-//! the documented open choices; the aero and engine sections join here as their crates add them.
+//! the documented open choices; `[engine]` ([`ahv_scramjet::EngineConfig`]) the scramjet model;
+//! the aero section joins here as its crate adds it.
 //! Parse, don't validate: [`Config::from_toml_str`] gives the raw form (user units), and
 //! [`Config::validate`] the validated one ([`ValidConfig`]) or every problem at once.
 
@@ -28,6 +29,8 @@ pub enum Error {
 pub struct Config {
     /// The vehicle (geometry, mass, reference quantities, mesh resolution).
     pub vehicle: VehicleConfig,
+    /// The scramjet model (fuel, combustor, nozzle law, ...).
+    pub engine: ahv_scramjet::EngineConfig,
 }
 
 /// The validated whole-file configuration.
@@ -35,6 +38,8 @@ pub struct Config {
 pub struct ValidConfig {
     /// The validated vehicle.
     pub vehicle: Vehicle,
+    /// The engine built on that vehicle.
+    pub engine: ahv_scramjet::Engine,
 }
 
 impl Config {
@@ -54,8 +59,33 @@ impl Config {
             }
             Err(e) => return Err(Error::Toml(e.to_string())),
         };
+        if let Err(ahv_scramjet::Error::Config(p)) = self.engine.validate() {
+            problems.extend(p.into_iter().map(|p| Problem {
+                field: p.field,
+                value: p.value,
+                allowed: p.allowed,
+            }));
+        }
         match vehicle {
-            Some(vehicle) if problems.is_empty() => Ok(ValidConfig { vehicle }),
+            Some(vehicle) if problems.is_empty() => {
+                let geometry = ahv_scramjet::EngineGeometry::from_vehicle(&vehicle);
+                let engine = match ahv_scramjet::Engine::new(geometry, self.engine) {
+                    Ok(e) => e,
+                    Err(ahv_scramjet::Error::Config(p)) => {
+                        return Err(Error::Invalid(
+                            p.into_iter()
+                                .map(|p| Problem {
+                                    field: p.field,
+                                    value: p.value,
+                                    allowed: p.allowed,
+                                })
+                                .collect(),
+                        ));
+                    }
+                    Err(e) => return Err(Error::Toml(e.to_string())),
+                };
+                Ok(ValidConfig { vehicle, engine })
+            }
             _ => Err(Error::Invalid(problems)),
         }
     }
@@ -63,7 +93,13 @@ impl Config {
 
 /// The commented default configuration file, composed of each crate's commented section.
 pub fn default_toml() -> String {
-    ahv_geometry::default_toml()
+    let mut t = ahv_geometry::default_toml();
+    if !t.ends_with('\n') {
+        t.push('\n');
+    }
+    t.push('\n');
+    t.push_str(&ahv_scramjet::default_toml_section());
+    t
 }
 
 #[cfg(test)]
@@ -74,7 +110,9 @@ mod tests {
     fn default_file_parses_to_default_and_validates() {
         let c = Config::from_toml_str(&default_toml()).unwrap();
         assert_eq!(c, Config::default());
-        assert_eq!(c.validate().unwrap().vehicle, Vehicle::default());
+        let v = c.validate().unwrap();
+        assert_eq!(v.vehicle, Vehicle::default());
+        assert_eq!(v.engine.config(), &ahv_scramjet::EngineConfig::default());
     }
 
     #[test]
@@ -90,5 +128,10 @@ mod tests {
         };
         assert!(p.iter().any(|p| p.field == "vehicle.l_body_m"));
         assert!(p.iter().any(|p| p.field == "vehicle.wing.span_m"));
+        let c = Config::from_toml_str("[engine]\ngamma = 0.5\n").unwrap();
+        let Err(Error::Invalid(p)) = c.validate() else {
+            panic!("invalid engine config accepted")
+        };
+        assert!(p.iter().any(|p| p.field == "engine.gamma"));
     }
 }

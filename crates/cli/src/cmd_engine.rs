@@ -5,9 +5,7 @@ use crate::util::{
     atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, progress_bar,
     thread_pool,
 };
-use ahv::scramjet::{
-    Engine, EngineConfig, EngineGeometry, EngineStatus, FlightState, SweepAxes, SweepRow,
-};
+use ahv::scramjet::{Engine, EngineStatus, FlightState, SweepAxes, SweepRow};
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
@@ -133,25 +131,20 @@ pub(crate) struct PlotArgs {
     config: ConfigArg,
 }
 
-/// Reads the `[engine]` section of a vehicle TOML (other sections belong to other areas).
+/// The engine of the vehicle file (its `[vehicle]` geometry and `[engine]` section), or of the
+/// default vehicle.
 fn load_engine(cfg: &ConfigArg) -> Result<Engine> {
     let config = match &cfg.config {
-        None => EngineConfig::default(),
+        None => ahv::config::Config::default(),
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("reading {}", path.display()))?;
-            let value: toml::Table = toml::from_str(&text)
-                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
-            match value.get("engine") {
-                None => EngineConfig::default(),
-                Some(section) => section
-                    .clone()
-                    .try_into()
-                    .map_err(|e| input_error(format!("{}: [engine]: {e}", path.display())))?,
-            }
+            ahv::config::Config::from_toml_str(&text)
+                .map_err(|e| input_error(format!("{}: {e}", path.display())))?
         }
     };
-    Engine::new(EngineGeometry::default(), config).map_err(|e| input_error(e.to_string()))
+    let valid = config.validate().map_err(|e| input_error(e.to_string()))?;
+    Ok(valid.engine)
 }
 
 fn state(mach: f64, alpha_deg: f64, beta_deg: f64, altitude_km: f64, phi: f64) -> FlightState {

@@ -229,7 +229,7 @@ pub struct Operability {
 }
 
 /// A validated engine: geometry and configuration checked once, derived constants cached.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Engine {
     geometry: EngineGeometry,
     config: EngineConfig,

@@ -74,6 +74,31 @@ impl Default for EngineGeometry {
 }
 
 impl EngineGeometry {
+    /// The engine subset of a validated vehicle (`ahv-geometry`): Table 1 positions and angles,
+    /// the cowl's *inner* face (`cowl_inner_z_m`, the channel floor) as the cowl height, the
+    /// channel width between the side-wall inner faces as the engine width, and the vehicle's
+    /// reference area, chord and moment reference (its x and z).
+    pub fn from_vehicle(v: &ahv_geometry::Vehicle) -> Self {
+        let r = v.reference();
+        Self {
+            length_m: v.length_m(),
+            ramp1_angle_rad: v.delta1_forebody_rad(),
+            ramp1_end_x_m: v.x1_forebody_m(),
+            ramp2_angle_rad: v.delta2_forebody_rad(),
+            ramp2_end_x_m: v.x2_forebody_m(),
+            cowl_lip_x_m: v.x1_engine_m(),
+            cowl_end_x_m: v.x2_engine_m(),
+            cowl_z_m: v.cowl_inner_z_m(),
+            nozzle_x_m: v.x_nozzle_m(),
+            afterbody_angle_rad: v.delta_outernozzle_rad(),
+            engine_width_m: v.channel_width_m(),
+            s_m2: r.s_m2,
+            c_m: r.c_m,
+            moment_ref_x_m: r.moment_ref_m[0],
+            moment_ref_z_m: r.moment_ref_m[2],
+        }
+    }
+
     /// Lower-surface height z(x) of the forebody ramps and the combustor roof \[m\] (x ≤ x_nozzle).
     pub fn forebody_z_m(&self, x_m: f64) -> f64 {
         let x1 = x_m.min(self.ramp1_end_x_m);
@@ -217,6 +242,27 @@ mod tests {
         assert_relative_eq!(g.combustor_roof_z_m(), roof, max_relative = 1e-12);
         let ratio = (roof + 0.2135 * 11f64.to_radians().tan() + 0.4) / (roof + 0.4);
         assert_relative_eq!(g.internal_nozzle_area_ratio(), ratio, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn from_default_vehicle() {
+        let v = ahv_geometry::Vehicle::default();
+        let g = EngineGeometry::from_vehicle(&v);
+        g.validate().unwrap();
+        // Same lower surface as the vehicle's own (piecewise linear, exact to rounding).
+        for x in [0.3f64, 0.854, 1.2, 1.708, 2.5, 3.2025] {
+            assert_relative_eq!(
+                g.forebody_z_m(x.min(g.ramp2_end_x_m)),
+                v.lower_surface_z_m(x.min(g.ramp2_end_x_m)),
+                epsilon = 1e-12
+            );
+        }
+        for x in [3.3, 3.8, 4.27] {
+            assert_relative_eq!(g.afterbody_z_m(x), v.lower_surface_z_m(x), epsilon = 1e-12);
+        }
+        let d = EngineGeometry::default();
+        assert_relative_eq!(g.cowl_lip_x_m, d.cowl_lip_x_m, max_relative = 1e-12);
+        assert_relative_eq!(g.s_m2, d.s_m2, max_relative = 1e-12);
     }
 
     #[test]
