@@ -1,7 +1,8 @@
 //! The whole-file configuration: one TOML document with a section per crate.
 //!
 //! `[vehicle]` ([`ahv_geometry::VehicleConfig`]) is the vehicle of the paper's Tables 1–2 and
-//! the documented open choices; the aero and engine sections join here as their crates add them.
+//! the documented open choices; `[engine]` ([`ahv_scramjet::EngineConfig`]) the scramjet model;
+//! the aero section joins here as its crate adds it.
 //! Parse, don't validate: [`Config::from_toml_str`] gives the raw form (user units), and
 //! [`Config::validate`] the validated one ([`ValidConfig`]) or every problem at once.
 
@@ -30,6 +31,8 @@ pub struct Config {
     pub vehicle: VehicleConfig,
     /// Panel aerodynamics: pressure methods per surface (`[aero]`).
     pub aero: ahv_aero::AeroConfig,
+    /// The scramjet model (fuel, combustor, nozzle law, ...).
+    pub engine: ahv_scramjet::EngineConfig,
 }
 
 /// The validated whole-file configuration.
@@ -39,6 +42,8 @@ pub struct ValidConfig {
     pub vehicle: Vehicle,
     /// The checked aero section.
     pub aero: ahv_aero::AeroConfig,
+    /// The engine built on that vehicle.
+    pub engine: ahv_scramjet::Engine,
 }
 
 impl Config {
@@ -89,11 +94,37 @@ impl Config {
                 }
             }
         }
+        if let Err(ahv_scramjet::Error::Config(p)) = self.engine.validate() {
+            problems.extend(p.into_iter().map(|p| Problem {
+                field: p.field,
+                value: p.value,
+                allowed: p.allowed,
+            }));
+        }
         match vehicle {
-            Some(vehicle) if problems.is_empty() => Ok(ValidConfig {
-                vehicle,
-                aero: self.aero,
-            }),
+            Some(vehicle) if problems.is_empty() => {
+                let geometry = ahv_scramjet::EngineGeometry::from_vehicle(&vehicle);
+                let engine = match ahv_scramjet::Engine::new(geometry, self.engine) {
+                    Ok(e) => e,
+                    Err(ahv_scramjet::Error::Config(p)) => {
+                        return Err(Error::Invalid(
+                            p.into_iter()
+                                .map(|p| Problem {
+                                    field: p.field,
+                                    value: p.value,
+                                    allowed: p.allowed,
+                                })
+                                .collect(),
+                        ));
+                    }
+                    Err(e) => return Err(Error::Toml(e.to_string())),
+                };
+                Ok(ValidConfig {
+                    vehicle,
+                    aero: self.aero,
+                    engine,
+                })
+            }
             _ => Err(Error::Invalid(problems)),
         }
     }
@@ -107,6 +138,11 @@ pub fn default_toml() -> String {
     }
     text.push('\n');
     text.push_str(&ahv_aero::config::default_toml_section());
+    if !text.ends_with('\n') {
+        text.push('\n');
+    }
+    text.push('\n');
+    text.push_str(&ahv_scramjet::default_toml_section());
     text
 }
 
@@ -119,7 +155,9 @@ mod tests {
         let c = Config::from_toml_str(&default_toml()).unwrap();
         assert_eq!(c, Config::default());
         assert_eq!(c.aero, ahv_aero::AeroConfig::default());
-        assert_eq!(c.validate().unwrap().vehicle, Vehicle::default());
+        let v = c.validate().unwrap();
+        assert_eq!(v.vehicle, Vehicle::default());
+        assert_eq!(v.engine.config(), &ahv_scramjet::EngineConfig::default());
     }
 
     #[test]
@@ -165,5 +203,10 @@ mod tests {
         };
         assert!(p.iter().any(|p| p.field == "vehicle.l_body_m"));
         assert!(p.iter().any(|p| p.field == "vehicle.wing.span_m"));
+        let c = Config::from_toml_str("[engine]\ngamma = 0.5\n").unwrap();
+        let Err(Error::Invalid(p)) = c.validate() else {
+            panic!("invalid engine config accepted")
+        };
+        assert!(p.iter().any(|p| p.field == "engine.gamma"));
     }
 }
