@@ -1,8 +1,89 @@
-//! Criterion benches for the fit area (figures in the README). Filled in by its issue.
+//! Criterion benches for the fit area: model evaluation (the paper model, all twelve
+//! coefficients and totals), design-matrix assembly from compiled terms, and a least-squares fit
+//! of a tall design (the size of a coarse aero sweep). Short settings: these run on a shared box.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use ahv::fit::{Design, FitOptions, Model, ModelInputs, Readings, TermList, least_squares};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::time::Duration;
 
-fn placeholder(_c: &mut Criterion) {}
+fn inputs(n: usize) -> Vec<ModelInputs> {
+    (0..n)
+        .map(|i| {
+            let f = i as f64 / n as f64;
+            ModelInputs {
+                mach: 5.0 + 2.0 * f,
+                alpha_deg: -2.0 + 12.0 * f,
+                beta_deg: -6.0 + 12.0 * (1.0 - f),
+                de1_deg: 10.0 * f,
+                de2_deg: -10.0 * f,
+                dr_deg: 5.0 * f,
+                altitude_km: 25.0 + 10.0 * f,
+                phi: f,
+            }
+        })
+        .collect()
+}
 
-criterion_group!(benches, placeholder);
+fn model_eval(c: &mut Criterion) {
+    let m = Model::paper(&Readings::default());
+    let xs = inputs(1000);
+    let mut g = c.benchmark_group("fit/model_eval");
+    g.throughput(Throughput::Elements(xs.len() as u64));
+    g.bench_function("paper_1000_points", |b| {
+        b.iter(|| {
+            let mut s = 0.0;
+            for x in &xs {
+                s += m.eval(black_box(x)).c_lift;
+            }
+            black_box(s)
+        })
+    });
+    g.finish();
+}
+
+fn design_and_lstsq(c: &mut Criterion) {
+    let n = 100_000;
+    let xs = inputs(n);
+    let cols: Vec<Vec<f64>> = (0..8)
+        .map(|k| xs.iter().map(|x| x_at(x, k)).collect())
+        .collect();
+    let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
+    let terms = TermList::parse_with(
+        "1, alpha_deg, (mach*cos(beta_deg)), (mach*cos(beta_deg))*alpha_deg, \
+         sqrt(mach*cos(beta_deg)), phi, alpha_deg*phi, (mach*cos(beta_deg))*phi",
+        &ahv::fit::VARIABLES,
+    )
+    .unwrap();
+    let mut g = c.benchmark_group("fit/design");
+    g.throughput(Throughput::Elements(n as u64));
+    g.bench_function("c_lift_e_terms_100k_rows", |b| {
+        b.iter(|| black_box(terms.design_row_major(black_box(&refs)).unwrap()))
+    });
+    g.finish();
+    let (rows, data) = terms.design_row_major(&refs).unwrap();
+    let design = Design::new(rows, terms.len(), data).unwrap();
+    let y: Vec<f64> = (0..rows)
+        .map(|i| design.row(i).iter().sum::<f64>())
+        .collect();
+    let mut g = c.benchmark_group("fit/lstsq");
+    g.throughput(Throughput::Elements(n as u64));
+    g.bench_function("qr_100k_by_8", |b| {
+        b.iter(|| black_box(least_squares(&design, black_box(&y), &FitOptions::default()).unwrap()))
+    });
+    g.finish();
+}
+
+fn x_at(x: &ModelInputs, k: usize) -> f64 {
+    x.as_array()[k]
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(2));
+    targets = model_eval, design_and_lstsq
+}
 criterion_main!(benches);
