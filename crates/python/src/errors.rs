@@ -5,9 +5,24 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 
-create_exception!(_ahv, AhvError, PyException, "Base class of every error raised by ahv.");
-create_exception!(_ahv, ConfigError, AhvError, "A vehicle configuration is invalid (field, value, allowed range).");
-create_exception!(_ahv, InputError, AhvError, "An argument or input file is invalid.");
+create_exception!(
+    _ahv,
+    AhvError,
+    PyException,
+    "Base class of every error raised by ahv."
+);
+create_exception!(
+    _ahv,
+    ConfigError,
+    AhvError,
+    "A vehicle configuration is invalid (field, value, allowed range)."
+);
+create_exception!(
+    _ahv,
+    InputError,
+    AhvError,
+    "An argument or input file is invalid."
+);
 
 /// Adds the exception classes to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -16,6 +31,27 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ConfigError", py.get_type::<ConfigError>())?;
     m.add("InputError", py.get_type::<InputError>())?;
     Ok(())
+}
+
+/// `ahv-gas` errors (bad input only) → `InputError`.
+pub(crate) fn gas_error(e: ahv::gas::Error) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// An unknown pressure-method name → `InputError`.
+pub(crate) fn method_error(e: ahv::aero::methods::UnknownMethod) -> PyErr {
+    InputError::new_err(e.to_string())
+}
+
+/// `ahv-geometry` errors: invalid or unparsable configurations → `ConfigError` (every problem
+/// in the message), unreadable STL → `InputError`.
+pub(crate) fn geometry_error(e: ahv::geometry::Error) -> PyErr {
+    match e {
+        ahv::geometry::Error::Invalid(_) | ahv::geometry::Error::Toml(_) => {
+            ConfigError::new_err(e.to_string())
+        }
+        other => InputError::new_err(other.to_string()),
+    }
 }
 
 /// Maps an `ahv-fit` error: bad input (terms, values, files) → `InputError`, the rest → `AhvError`.

@@ -5,6 +5,8 @@
 #![allow(unsafe_code)]
 
 mod errors;
+mod gas;
+mod geometry;
 mod fit;
 
 use pyo3::prelude::*;
@@ -14,6 +16,8 @@ use pyo3::prelude::*;
 fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
+    gas::register(m)?;
+    geometry::register(m)?;
     fit::register(m)?;
     Ok(())
 }
