@@ -133,10 +133,10 @@ pub(crate) fn print_text(text: &str) -> Result<()> {
 /// global pool; the CLI runs its sweeps inside `pool.install(..)`.
 pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        if n > 0 {
-            b = b.num_threads(n);
-        }
+    if let Some(n) = threads
+        && n > 0
+    {
+        b = b.num_threads(n);
     }
     b.build().context("building the thread pool")
 }

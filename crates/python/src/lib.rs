@@ -4,6 +4,7 @@
 // pyo3's macros expand to unsafe code; this crate has no unsafe of its own.
 #![allow(unsafe_code)]
 
+mod dynamics;
 mod errors;
 
 use pyo3::prelude::*;
@@ -13,5 +14,6 @@ use pyo3::prelude::*;
 fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
+    dynamics::register(m)?;
     Ok(())
 }

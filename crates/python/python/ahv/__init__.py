@@ -7,5 +7,17 @@ with the same numbers as the ``ahv`` command line. Angles are in degrees at this
 
 from ahv._ahv import *  # noqa: F401,F403
 from ahv._ahv import AhvError, ConfigError, InputError, __version__
+from ahv._ahv import atmosphere, corridor, linearize, simulate, trim
 
-__all__ = ["AhvError", "ConfigError", "InputError", "__version__"]
+__all__ = [
+    "AhvError",
+    "ConfigError",
+    "InputError",
+    "__version__",
+    # dynamics
+    "atmosphere",
+    "trim",
+    "corridor",
+    "linearize",
+    "simulate",
+]

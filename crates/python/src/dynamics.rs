@@ -1,0 +1,409 @@
+//! Python bindings of the dynamics area: `atmosphere`, `trim`, `corridor`, `linearize`,
+//! `simulate`. Results are dicts with the CLI's JSON keys. `model` is the path of an
+//! `ahv-model/1` file (or its JSON text). The GIL is released during the work, except that a
+//! Python `controller(t_s, state) -> controls` takes it for each call.
+
+use crate::errors::{AhvError, InputError};
+use ahv::dynamics::corridor::{CorridorOptions, corridor as corridor_grid, corridor_point};
+use ahv::dynamics::eom::{Controls, State, Vehicle6Dof, VehicleOptions};
+use ahv::dynamics::linearize::linearize as lin;
+use ahv::dynamics::lqr::{LqrController, LqrWeights};
+use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS};
+use ahv::dynamics::simulate::{Sample, SimOptions, simulate as sim};
+use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
+use ahv::fit::Model;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::Mutex;
+
+/// Maps a dynamics error to the Python exception hierarchy.
+pub(crate) fn dynamics_error(e: ahv::dynamics::Error) -> PyErr {
+    use ahv::dynamics::Error as E;
+    match e {
+        E::Invalid { .. } | E::Atmosphere(_) | E::NonPhysicalInertia { .. } => {
+            InputError::new_err(e.to_string())
+        }
+        other => AhvError::new_err(other.to_string()),
+    }
+}
+
+fn load(
+    model: &str,
+    ixz_kg_m2: Option<f64>,
+    allow_nonphysical_inertia: bool,
+) -> PyResult<(Model, Vehicle6Dof)> {
+    let m = if model.trim_start().starts_with('{') {
+        Model::from_json_str(model)
+    } else {
+        Model::load(model)
+    }
+    .map_err(|e| InputError::new_err(format!("model {model:?}: {e}")))?;
+    let opts = VehicleOptions {
+        ixz_override_kg_m2: ixz_kg_m2,
+        allow_nonphysical_inertia,
+        ..VehicleOptions::default()
+    };
+    let veh = Vehicle6Dof::from_model(&m, &opts).map_err(dynamics_error)?;
+    Ok((m, veh))
+}
+
+fn to_py(py: Python<'_>, v: &serde_json::Value) -> PyResult<Py<PyAny>> {
+    let json = py.import("json")?;
+    Ok(json.call_method1("loads", (v.to_string(),))?.unbind())
+}
+
+fn trim_value(t: &TrimResult) -> serde_json::Value {
+    let r = t.root;
+    let d = |f: fn(&ahv::dynamics::trim::TrimRoot) -> f64| r.as_ref().map(|x| f(x).to_degrees());
+    serde_json::json!({
+        "status": t.status.as_str(), "speed_m_s": t.speed_m_s, "altitude_km": t.altitude_m / 1000.0,
+        "alpha_deg": d(|x| x.alpha_rad), "beta_deg": d(|x| x.beta_rad), "de_deg": d(|x| x.de_rad),
+        "de1_deg": d(|x| x.de_rad + x.da_rad), "de2_deg": d(|x| x.de_rad - x.da_rad), "dr_deg": d(|x| x.dr_rad),
+        "phi": r.map(|x| x.phi), "mach": t.mach, "dynamic_pressure_pa": t.dynamic_pressure_pa,
+        "heating_w_m2": t.heating_w_m2, "residual": t.residual, "other_equilibria": t.other_equilibria,
+    })
+}
+
+/// US Standard Atmosphere 1976 at a geometric altitude [km] (0 to 86).
+#[pyfunction]
+fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
+    let a = ahv::gas::atmosphere::us76(altitude_km * 1000.0)
+        .map_err(|e| InputError::new_err(e.to_string()))?;
+    to_py(
+        py,
+        &serde_json::json!({"temperature_k": a.temperature_k, "pressure_pa": a.pressure_pa,
+        "density_kg_m3": a.density_kg_m3, "speed_of_sound_m_s": a.speed_of_sound_m_s}),
+    )
+}
+
+/// Level, wings-level trim (as `ahv trim --json`).
+#[pyfunction]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
+fn trim(
+    py: Python<'_>,
+    model: &str,
+    speed_m_s: f64,
+    altitude_km: f64,
+    ixz_kg_m2: Option<f64>,
+    allow_nonphysical_inertia: bool,
+) -> PyResult<Py<PyAny>> {
+    let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
+    let t = py
+        .detach(|| {
+            trim_point(
+                &veh,
+                &m,
+                speed_m_s,
+                altitude_km * 1000.0,
+                &TrimOptions::default(),
+            )
+        })
+        .map_err(dynamics_error)?;
+    to_py(py, &trim_value(&t))
+}
+
+/// Flight corridor on a grid: a list of rows (speed outermost) and `checks` for `check` points.
+#[pyfunction]
+#[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new()))]
+fn corridor(
+    py: Python<'_>,
+    model: &str,
+    speeds_m_s: Vec<f64>,
+    altitudes_km: Vec<f64>,
+    check: Vec<(f64, f64)>,
+) -> PyResult<Py<PyAny>> {
+    let (m, veh) = load(model, None, false)?;
+    let alts: Vec<f64> = altitudes_km.iter().map(|h| h * 1000.0).collect();
+    let opts = CorridorOptions::default();
+    let (cells, checks) = py
+        .detach(|| -> ahv::dynamics::Result<_> {
+            let cells = corridor_grid(&veh, &m, &speeds_m_s, &alts, &opts)?;
+            let checks = check
+                .iter()
+                .map(|&(v, h)| corridor_point(&veh, &m, v, h * 1000.0, &opts))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok((cells, checks))
+        })
+        .map_err(dynamics_error)?;
+    let row = |c: &ahv::dynamics::corridor::CorridorCell| {
+        let mut v = trim_value(&c.trim);
+        v["inside"] = serde_json::json!(c.inside);
+        v["violated"] = serde_json::json!(c.violated());
+        v
+    };
+    to_py(
+        py,
+        &serde_json::json!({
+            "rows": cells.iter().map(row).collect::<Vec<_>>(),
+            "checks": checks.iter().map(|c| serde_json::json!({"speed_m_s": c.speed_m_s, "altitude_km": c.altitude_m / 1000.0,
+                "inside": c.inside, "violated": c.violated()})).collect::<Vec<_>>(),
+        }),
+    )
+}
+
+/// Linearization about the level trim (as `ahv linearize --json`).
+#[pyfunction]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
+fn linearize(
+    py: Python<'_>,
+    model: &str,
+    speed_m_s: f64,
+    altitude_km: f64,
+    ixz_kg_m2: Option<f64>,
+    allow_nonphysical_inertia: bool,
+) -> PyResult<Py<PyAny>> {
+    let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
+    let (t, l) = py
+        .detach(|| -> ahv::dynamics::Result<_> {
+            let t = trim_point(
+                &veh,
+                &m,
+                speed_m_s,
+                altitude_km * 1000.0,
+                &TrimOptions::default(),
+            )?;
+            match (t.state, t.controls) {
+                (Some(x), Some(u)) => Ok((t.clone(), Some(lin(&veh, &m, &x, &u)?))),
+                _ => Ok((t, None)),
+            }
+        })
+        .map_err(dynamics_error)?;
+    let Some(l) = l else {
+        return Err(AhvError::new_err(format!(
+            "no equilibrium to linearize about: trim status {}",
+            t.status.as_str()
+        )));
+    };
+    to_py(
+        py,
+        &serde_json::json!({"states": l.states, "inputs": l.inputs, "a": l.a, "b": l.b,
+        "eigenvalues": l.eigenvalues.iter().map(|&(r, i)| vec![r, i]).collect::<Vec<_>>(),
+        "modes": l.modes.iter().map(|m| serde_json::json!({"name": m.name, "re": m.re, "im": m.im})).collect::<Vec<_>>(),
+        "trim": trim_value(&t)}),
+    )
+}
+
+fn state_dict<'py>(py: Python<'py>, t: f64, x: &State) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let deg = f64::to_degrees;
+    for (k, v) in [
+        ("t_s", t),
+        ("speed_m_s", x.v_m_s),
+        ("flight_path_deg", deg(x.mu_rad)),
+        ("heading_deg", deg(x.chi_rad)),
+        ("altitude_m", x.altitude_m()),
+        ("longitude_deg", deg(x.longitude_rad)),
+        ("latitude_deg", deg(x.latitude_rad)),
+        ("p_deg_s", deg(x.p_rad_s)),
+        ("q_deg_s", deg(x.q_rad_s)),
+        ("r_deg_s", deg(x.r_rad_s)),
+        ("roll_deg", deg(x.phi_rad)),
+        ("pitch_deg", deg(x.theta_rad)),
+        ("yaw_deg", deg(x.psi_rad)),
+    ] {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
+}
+
+/// Simulation from trim; returns a summary dict and the samples (`STATE_KEYS` of `ahv.State`).
+/// `controller(t_s, state) -> {"de1_deg", "de2_deg", "dr_deg", "phi"}` (missing keys keep the
+/// trim value), or `None` for the built-in LQR. With `mcap_path` the MCAP log is written
+/// atomically (temporary file and rename).
+#[pyfunction]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0))]
+#[allow(clippy::too_many_arguments)]
+fn simulate(
+    py: Python<'_>,
+    model: &str,
+    speed_m_s: f64,
+    altitude_km: f64,
+    duration_s: f64,
+    controller: Option<Py<PyAny>>,
+    mcap_path: Option<std::path::PathBuf>,
+    dt_s: f64,
+    rate_hz: f64,
+) -> PyResult<Py<PyAny>> {
+    let (m, veh) = load(model, None, false)?;
+    let t = py
+        .detach(|| {
+            trim_point(
+                &veh,
+                &m,
+                speed_m_s,
+                altitude_km * 1000.0,
+                &TrimOptions::default(),
+            )
+        })
+        .map_err(dynamics_error)?;
+    let (Some(x0), Some(u0)) = (t.state, t.controls) else {
+        return Err(AhvError::new_err(format!(
+            "no equilibrium to start from: trim status {}",
+            t.status.as_str()
+        )));
+    };
+    let opts = SimOptions {
+        duration_s,
+        dt_s,
+        log_rate_hz: rate_hz,
+        ..SimOptions::default()
+    };
+    let py_err: Mutex<Option<PyErr>> = Mutex::new(None);
+    let mut rows: Vec<[f64; 30]> = Vec::new();
+    let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &Default::default())
+        .map_err(dynamics_error)?;
+    let res = py
+        .detach(|| -> ahv::dynamics::Result<_> {
+            let mut sink = |s: &Sample| -> ahv::dynamics::Result<()> {
+                rows.push(sample_row(s));
+                if mcap_path.is_some() {
+                    log.write(s)?;
+                }
+                Ok(())
+            };
+            match &controller {
+                None => {
+                    let l = lin(&veh, &m, &x0, &u0)?;
+                    let mut c = LqrController::design(&l, &x0, &u0, &LqrWeights::default())?;
+                    sim(&veh, &m, &x0, &mut c, &opts, &mut sink)
+                }
+                Some(cb) => {
+                    let mut f = |ts: f64, x: &State| -> Controls {
+                        Python::attach(|py| {
+                            let call = || -> PyResult<Controls> {
+                                let out = cb.call1(py, (ts, state_dict(py, ts, x)?))?;
+                                let d = out
+                                    .bind(py)
+                                    .cast::<PyDict>()
+                                    .map_err(|_| {
+                                        InputError::new_err("controller must return a dict")
+                                    })?
+                                    .clone();
+                                let get = |k: &str, dflt: f64| -> PyResult<f64> {
+                                    Ok(match d.get_item(k)? {
+                                        Some(v) => v.extract::<f64>()?,
+                                        None => dflt,
+                                    })
+                                };
+                                Ok(Controls {
+                                    de1_rad: get("de1_deg", u0.de1_rad.to_degrees())?.to_radians(),
+                                    de2_rad: get("de2_deg", u0.de2_rad.to_degrees())?.to_radians(),
+                                    dr_rad: get("dr_deg", u0.dr_rad.to_degrees())?.to_radians(),
+                                    phi: get("phi", u0.phi)?,
+                                })
+                            };
+                            match call() {
+                                Ok(c) => c,
+                                Err(e) => {
+                                    if let Ok(mut g) = py_err.lock() {
+                                        g.get_or_insert(e);
+                                    }
+                                    Controls {
+                                        de1_rad: f64::NAN,
+                                        de2_rad: f64::NAN,
+                                        dr_rad: f64::NAN,
+                                        phi: f64::NAN,
+                                    }
+                                }
+                            }
+                        })
+                    };
+                    sim(&veh, &m, &x0, &mut f, &opts, &mut sink)
+                }
+            }
+        })
+        .map_err(dynamics_error)?;
+    if let Some(e) = py_err.lock().ok().and_then(|mut g| g.take()) {
+        return Err(e);
+    }
+    if let Some(p) = &mcap_path {
+        let bytes = log.finish().map_err(dynamics_error)?.into_inner();
+        atomic_write(p, &bytes)
+            .map_err(|e| AhvError::new_err(format!("writing {}: {e}", p.display())))?;
+    }
+    let samples: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|r| {
+            serde_json::Value::Object(
+                STATE_KEYS
+                    .iter()
+                    .zip(r.iter())
+                    .map(|((k, _), v)| (k.to_string(), serde_json::json!(v)))
+                    .collect(),
+            )
+        })
+        .collect();
+    to_py(
+        py,
+        &serde_json::json!({"status": res.status.as_str(), "t_end_s": res.t_end_s, "steps": res.steps,
+        "max_altitude_deviation_m": res.max_altitude_deviation_m, "max_speed_deviation_m_s": res.max_speed_deviation_m_s,
+        "fuel_used_kg": res.fuel_used_kg, "detail": res.detail, "trim": trim_value(&t), "samples": samples}),
+    )
+}
+
+fn sample_row(s: &Sample) -> [f64; 30] {
+    let x = &s.state;
+    let e = &s.eval;
+    let d = f64::to_degrees;
+    [
+        s.t_s,
+        x.v_m_s,
+        d(x.mu_rad),
+        d(x.chi_rad),
+        x.radius_m,
+        x.altitude_m(),
+        d(x.longitude_rad),
+        d(x.latitude_rad),
+        d(x.p_rad_s),
+        d(x.q_rad_s),
+        d(x.r_rad_s),
+        d(x.phi_rad),
+        d(x.theta_rad),
+        d(x.psi_rad),
+        d(s.controls.de1_rad),
+        d(s.controls.de2_rad),
+        d(s.controls.dr_rad),
+        s.controls.phi,
+        d(e.angles.alpha_rad),
+        d(e.angles.beta_rad),
+        d(e.angles.sigma_rad),
+        e.mach,
+        e.dynamic_pressure_pa,
+        e.heating_w_m2,
+        e.thrust_n,
+        e.lift_n,
+        e.drag_n,
+        e.side_n,
+        e.fuel_flow_kg_s,
+        s.fuel_used_kg,
+    ]
+}
+
+fn atomic_write(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out.mcap".into());
+    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all().ok();
+    }
+    std::fs::rename(&tmp, path)
+}
+
+/// Registers the dynamics functions.
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(atmosphere, m)?)?;
+    m.add_function(wrap_pyfunction!(trim, m)?)?;
+    m.add_function(wrap_pyfunction!(corridor, m)?)?;
+    m.add_function(wrap_pyfunction!(linearize, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    Ok(())
+}
