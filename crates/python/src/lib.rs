@@ -4,6 +4,7 @@
 // pyo3's macros expand to unsafe code; this crate has no unsafe of its own.
 #![allow(unsafe_code)]
 
+mod dynamics;
 mod errors;
 mod gas;
 mod geometry;
@@ -19,5 +20,6 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     gas::register(m)?;
     geometry::register(m)?;
     fit::register(m)?;
+    dynamics::register(m)?;
     Ok(())
 }

@@ -8,6 +8,7 @@ with the same numbers as the ``ahv`` command line. Angles are in degrees at this
 from ahv._ahv import *  # noqa: F401,F403
 from ahv._ahv import AhvError, ConfigError, InputError, __version__
 from ahv._ahv import Model, constrained_lstsq, design_matrix, fit, fit_terms, lstsq
+from ahv._ahv import atmosphere, corridor, linearize, simulate, trim
 
 __all__ = [
     "AhvError",
@@ -38,4 +39,10 @@ __all__ = [
     "design_matrix",
     "fit_terms",
     "constrained_lstsq",
+    # dynamics
+    "atmosphere",
+    "trim",
+    "corridor",
+    "linearize",
+    "simulate",
 ]
