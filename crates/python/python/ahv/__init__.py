@@ -30,8 +30,9 @@ __all__ = [
     "pressure_methods",
     "pressure_coefficient",
     "gas_cases",
+    # --- geometry ---
     "Vehicle",
-    # fit
+    # --- fit ---
     "Model",
     "fit",
     "lstsq",

@@ -1,14 +1,40 @@
 """Type stubs for the ahv._ahv extension module (checked with mypy.stubtest)."""
 
+# All imports live here (one block for every area's section below).
+import os
+from os import PathLike
+from typing import Any, Mapping, Optional, Sequence, final
+
+import numpy as np
+import numpy.typing as npt
+
 __version__: str
-__all__: list[str]
+# pyo3 lists every registered name in the module's `__all__`, and stubtest compares that list
+# with this one: each area's section below extends it with the names it defines.
+__all__ = ["AhvError", "ConfigError", "InputError", "__version__"]
 
 class AhvError(Exception): ...
 class ConfigError(AhvError): ...
 class InputError(AhvError): ...
 
 # --- gas ---
-from typing import Any, Optional, Sequence
+__all__ += [
+    "oblique_shock",
+    "oblique_theta_max_deg",
+    "normal_shock",
+    "isentropic_ratios",
+    "mach_from_area_ratio",
+    "prandtl_meyer_nu_deg",
+    "prandtl_meyer_mach",
+    "prandtl_meyer_expand",
+    "taylor_maccoll",
+    "cone_table_cp",
+    "rayleigh_heat_addition",
+    "rayleigh_ratios",
+    "pressure_methods",
+    "pressure_coefficient",
+    "gas_cases",
+]
 
 def oblique_shock(mach: float, theta_deg: float, gamma: float = 1.4) -> dict[str, Any]: ...
 def oblique_theta_max_deg(mach: float, gamma: float = 1.4) -> tuple[float, float]: ...
@@ -27,10 +53,7 @@ def pressure_coefficient(method: str, mach: float, delta_deg: float, gamma: floa
 def gas_cases() -> list[dict[str, Any]]: ...
 
 # --- geometry ---
-import os
-from typing import Any
-
-from typing_extensions import final
+__all__ += ["Vehicle"]
 
 @final
 class Vehicle:
@@ -57,11 +80,7 @@ class Vehicle:
     def summary_json(self, de1_deg: float = 0.0, de2_deg: float = 0.0, dr_deg: float = 0.0) -> str: ...
 
 # --- fit ---
-from os import PathLike
-from typing import Any, Mapping, Sequence, final
-
-import numpy as np
-import numpy.typing as npt
+__all__ += ["Model", "fit", "lstsq", "design_matrix", "fit_terms", "constrained_lstsq"]
 
 @final
 class Model:
