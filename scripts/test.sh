@@ -5,18 +5,21 @@
 # and installs the Python test dependencies from PyPI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+START=$SECONDS
+# Each step header carries the seconds elapsed since the start (CI has 90 minutes in all).
+step() { echo "== [$((SECONDS - START)) s] $*"; }
 
-echo "== cargo test (all crates but the pyo3 one; debug, doctests included)"
+step "cargo test (all crates but the pyo3 one; debug, doctests included)"
 cargo test --locked
 
-echo "== cargo test --benches (each criterion bench runs once as a smoke test)"
+step "cargo test --benches (each criterion bench runs once as a smoke test)"
 cargo test --locked --benches
 
-echo "== release CLI (the Python tests compare the wheel with it)"
+step "release CLI (the Python tests compare the wheel with it)"
 cargo build --locked --release -p ahv-cli
 export AHV_BIN="$PWD/target/release/ahv"
 
-echo "== Python: virtual environment and test dependencies"
+step "Python: virtual environment and test dependencies"
 PY="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
     "$PY" -m venv .venv
@@ -25,11 +28,12 @@ VPY="$PWD/.venv/bin/python"
 "$VPY" -m pip install --quiet --upgrade pip
 "$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy
 
-echo "== Python: build and install the wheel"
+step "Python: build and install the wheel"
 "$VPY" -m pip install --quiet --force-reinstall --no-deps ./crates/python
 
-echo "== Python: pytest"
+step "Python: pytest"
 "$VPY" -m pytest -q crates/python/tests
 
-echo "== Python: stubs match the module"
+step "Python: stubs match the module"
 "$VPY" -m mypy.stubtest ahv._ahv
+step "done: all tests passed"
