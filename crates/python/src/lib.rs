@@ -5,9 +5,9 @@
 #![allow(unsafe_code)]
 
 mod errors;
+mod fit;
 mod gas;
 mod geometry;
-mod fit;
 
 use pyo3::prelude::*;
 
