@@ -6,9 +6,9 @@
 
 mod dynamics;
 mod errors;
+mod fit;
 mod gas;
 mod geometry;
-mod fit;
 
 use pyo3::prelude::*;
 
