@@ -2,6 +2,7 @@
 
 # All imports live here (one block for every area's section below).
 import os
+from collections.abc import Callable
 from os import PathLike
 from typing import Any, Mapping, Optional, Sequence, final
 
@@ -144,10 +145,10 @@ def constrained_lstsq(
     lasso_lambda: float | None = None,
     unpenalized: Sequence[int] = ...,
     weights: Any | None = None,
+) -> dict[str, Any]: ...
+
 # --- dynamics ---
-from collections.abc import Callable
-from os import PathLike
-from typing import Any
+__all__ += ["atmosphere", "trim", "corridor", "linearize", "simulate"]
 
 def atmosphere(altitude_km: float) -> dict[str, float]: ...
 def trim(
