@@ -40,7 +40,7 @@ __all__ = [
     "design_matrix",
     "fit_terms",
     "constrained_lstsq",
-    # dynamics
+    # --- dynamics ---
     "atmosphere",
     "trim",
     "corridor",
