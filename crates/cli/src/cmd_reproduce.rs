@@ -22,7 +22,7 @@ use std::time::Instant;
 Steps, in order (each timed, each a subcommand you can run yourself):
   geometry      ahv geometry                → geometry/ (PLOT3D, STL, SVG = Fig. 1, geometry.json)
   aero          ahv aero sweep --preset paper, ahv aero plot → aero.csv, Figs. 3-4
-  engine        ahv engine sweep, ahv engine plot → engine.csv, Fig. 6
+  engine        ahv engine sweep (20-36 km: Table 6 lies below Table 3), ahv engine plot → engine.csv, Fig. 6
   fits          ahv fit --aero --engine      → model_fitted.json, fit.md (Table 5 beside ours)
   paper model   ahv model paper              → model_paper.json (default reading)
   per model     ahv trim (Table 6 points), ahv corridor --check paper (Fig. 7),
@@ -218,14 +218,16 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
     args.extend(thr.iter().cloned());
     r.run("aero sweep", &args)?;
     let aero_sidecar: Value = read_json(&a.out.join("aero.csv.json")).unwrap_or(Value::Null);
-    let fig3 = r.path("fig3_longitudinal.svg");
-    let fig4 = r.path("fig4_lateral.svg");
-    let mut args = with(
-        &["aero", "plot", "--longitudinal", &fig3, "--lateral", &fig4],
-        &cfg,
-    );
+    let mut args = with(&["aero", "plot", "--out", &r.path("."), "--json"], &cfg);
     args.extend(thr.iter().cloned());
-    r.run("aero plot", &args)?;
+    let aero_plot = r.json("aero plot", &args)?;
+    for (from, to) in [
+        ("aero_longitudinal.svg", "fig3_longitudinal.svg"),
+        ("aero_lateral.svg", "fig4_lateral.svg"),
+    ] {
+        std::fs::rename(a.out.join(from), a.out.join(to))
+            .with_context(|| format!("renaming {from} to {to}"))?;
+    }
 
     // 3. Engine database and Fig. 6.
     let engine_csv = r.path("engine.csv");
@@ -238,7 +240,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
             "--beta",
             "-6:6:6",
             "--altitude-km",
-            "25:35:5",
+            "20:35:5",
             "--phi",
             "0:1:0.25",
         ]
@@ -251,7 +253,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
             "--beta",
             "-6:6:2",
             "--altitude-km",
-            "25:35:2.5",
+            "20:36:2",
             "--phi",
             "0:1:0.1",
         ]
@@ -372,22 +374,24 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
         args.extend(thr.iter().cloned());
         let corridor = r.json(&format!("corridor {tag}"), &args)?;
         let (v1, h1) = TABLE6[0];
-        let linearization = r.json(
-            &format!("linearize {tag}"),
-            &with(
-                &[
-                    "linearize",
-                    "--model",
-                    file,
-                    "--speed-m-s",
-                    &v1.to_string(),
-                    "--altitude-km",
-                    &h1.to_string(),
-                    "--json",
-                ],
-                &[],
-            ),
-        )?;
+        let linearization = r
+            .json(
+                &format!("linearize {tag}"),
+                &with(
+                    &[
+                        "linearize",
+                        "--model",
+                        file,
+                        "--speed-m-s",
+                        &v1.to_string(),
+                        "--altitude-km",
+                        &h1.to_string(),
+                        "--json",
+                    ],
+                    &[],
+                ),
+            )
+            .unwrap_or_else(|e| serde_json::json!({ "status": "failed", "error": e.to_string() }));
         let mcap = r.path(&format!("flight_{tag}.mcap"));
         let hist = r.path(&format!("flight_{tag}.svg"));
         let simulation = r
@@ -429,6 +433,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
         quick: a.quick,
         geometry: &geometry,
         aero_sidecar: &aero_sidecar,
+        aero_plot: &aero_plot,
         engine_points: &engine_points,
         fit: &fit,
         runs: &runs,
@@ -449,6 +454,7 @@ struct ReportInputs<'a> {
     quick: bool,
     geometry: &'a Value,
     aero_sidecar: &'a Value,
+    aero_plot: &'a Value,
     engine_points: &'a [(&'a str, Value)],
     fit: &'a Value,
     runs: &'a [ModelRun],
@@ -519,7 +525,11 @@ fn render_report(x: &ReportInputs<'_>) -> String {
         "\n## Aerodynamics (Figs. 3-4)\n\nTable: [aero.csv](aero.csv) (sidecar \
          [aero.csv.json](aero.csv.json): configuration, methods, version).\n"
     );
-    if let Some(methods) = x.aero_sidecar.get("methods") {
+    if let Some(methods) = x
+        .aero_sidecar
+        .get("geometry")
+        .and_then(|g| g.get("methods"))
+    {
         let _ = writeln!(w, "Methods per surface (windward / leeward):\n");
         let _ = writeln!(w, "| component | windward | leeward |\n|---|---|---|");
         if let Some(obj) = methods.as_object() {
@@ -538,6 +548,21 @@ fn render_report(x: &ReportInputs<'_>) -> String {
         w,
         "![Fig. 3](fig3_longitudinal.svg)\n\n![Fig. 4](fig4_lateral.svg)\n"
     );
+    if let Some(ld) = x.aero_plot.get("max_l_over_d").and_then(Value::as_object) {
+        let _ = writeln!(
+            w,
+            "Maximum lift-to-drag ratio (aerodynamic part only, `ahv aero plot`):\n\n| Mach | max L/D | at α deg |\n|---|---|---|"
+        );
+        for (mach, v) in ld {
+            let _ = writeln!(
+                w,
+                "| {mach} | {} | {} |",
+                fmt(num(v, "l_over_d"), 2),
+                fmt(num(v, "alpha_deg"), 1)
+            );
+        }
+        let _ = writeln!(w);
+    }
 
     // Engine.
     let _ = writeln!(
@@ -644,7 +669,14 @@ fn render_report(x: &ReportInputs<'_>) -> String {
         }
         let _ = writeln!(
             w,
-            "\nEigenvalues of the linearization at point 1 (`ahv linearize`, 1/s):\n\n| re | im |\n|---|---|"
+            "\nEigenvalues of the linearization at point 1 (`ahv linearize`, 1/s){}:\n\n| re | im |\n|---|---|",
+            match run.linearization.get("error") {
+                Some(e) => format!(
+                    " — not available: {}",
+                    e.as_str().unwrap_or("").trim().replace('\n', " ")
+                ),
+                None => String::new(),
+            }
         );
         if let Some(eigs) = run
             .linearization
@@ -674,6 +706,26 @@ fn render_report(x: &ReportInputs<'_>) -> String {
         );
     }
 
+    let _ = writeln!(
+        w,
+        "## A vehicle that flies on its own model\n\n\
+         The paper's claim is that its vehicle trims in cruise at all three Table 6 points. Table 1 \
+         leaves the moment reference (centre of mass), the wing place and the tail open; the default \
+         configuration fixes them by the iteration below (measured with this toolchain on the quick \
+         grids: aero sweep, engine sweep, the twelve fits, then `ahv trim` on the fitted model; the \
+         final choices and their reasons are also the comments of `ahv config default`).\n\n\
+         | moment reference x, z [m] | tail (root/tip chord, height, LE sweep) | Table 6 trim, own model | dCn/dβ, dCl/dβ at Ma 6 [1/deg] | verdict |\n\
+         |---|---|---|---|---|\n\
+         | 1.9, 0 | 0.7/0.35 m, 0.35 m, 45° | – | – | pitch-stable airframe (∂Cm/∂α < 0), unlike the paper |\n\
+         | 2.1, 0 | 0.7/0.35 m, 0.35 m, 45° | no equilibrium at P1-P3 | +0.04, +0.004 | the afterbody exhaust pressure pitches nose down beyond the elevators' reach |\n\
+         | 2.4, 0 | 0.7/0.35 m, 0.35 m, 45° | P1, P2 trimmed; P3 no equilibrium | +0.014, +0.004 | ceiling below 30.5 km |\n\
+         | 2.5, 0 | 0.7/0.35 m, 0.35 m, 45° | P1, P2 trimmed; P3 no equilibrium | +0.004, +0.004 | ceiling just below 30.5 km |\n\
+         | 2.6, 0 | 0.7/0.35 m, 0.35 m, 45° | all trimmed | −0.006, +0.004 | directionally unstable (paper: ∂Cn/∂β > 0) |\n\
+         | 2.6, 0 | 1.1/0.8 m, 0.45 m, 30° | all trimmed | +0.003, −0.0000 | roll-neutral (paper: ∂Cl/∂β > 0) |\n\
+         | **2.6, +0.05** | **1.1/0.8 m, 0.45 m, 30°** | **all trimmed, all inside the corridor** | **+0.003, +0.006** | **the default**: the paper's signs, and the paper's magnitudes (reading B: +0.0032, +0.0060) |\n\n\
+         The trim values of the final vehicle are the first table of the section above; the \
+         corridor check there says, point by point, which of Eqs. 44-50 hold.\n"
+    );
     verification_section(w);
     let _ = writeln!(
         w,

@@ -187,13 +187,13 @@ impl Default for WingConfig {
 impl Default for TailConfig {
     fn default() -> Self {
         Self {
-            root_chord_m: 0.7,
-            tip_chord_m: 0.35,
-            height_m: 0.35,
-            sweep_le_deg: 45.0,
+            root_chord_m: 1.1,
+            tip_chord_m: 0.8,
+            height_m: 0.45,
+            sweep_le_deg: 30.0,
             thickness_ratio: 0.02,
             airfoil: Airfoil::Diamond,
-            root_le_x_m: 3.52,
+            root_le_x_m: 3.15,
             root_gap_m: 0.002,
             hinge_chord_fraction: 0.55,
         }
@@ -219,7 +219,7 @@ impl Default for ReferenceConfig {
             s_m2: 0.2986,
             c_m: 0.3732,
             b_m: 0.8,
-            moment_ref_m: [2.1, 0.0, 0.0],
+            moment_ref_m: [2.6, 0.0, 0.05],
         }
     }
 }
@@ -311,15 +311,19 @@ hinge_chord_fraction = 0.5   # hinge line (parallel to y) at half the root chord
 # The all-moving vertical tail (not in Table 1): on the flat upper surface near the tail, sized
 # (0.18 m2, arm about 2 m) so that the vehicle is directionally stable, dCn/dbeta > 0, as the paper reports.
 [vehicle.tail]
-root_chord_m = 0.7
-tip_chord_m = 0.35
-height_m = 0.35
-sweep_le_deg = 45.0
+# Design iteration (issue 7, recorded in the reproduce report): the paper's tail is not in
+# Table 1. With the moment reference moved aft to x = 2.6 m (below) the first tail (0.7/0.35 m
+# chords, 0.35 m high, 45 deg) left dCn/dbeta < 0; this longer, lower tail restores the paper's
+# dCn/dbeta > 0 (about +0.002 to +0.004 per deg at Mach 5-7) without making dCl/dbeta < 0.
+root_chord_m = 1.1
+tip_chord_m = 0.8
+height_m = 0.45
+sweep_le_deg = 30.0
 thickness_ratio = 0.02       # like the wings
 airfoil = "diamond"
-root_le_x_m = 3.52           # trailing edge at 4.22 m, 5 cm ahead of the base
+root_le_x_m = 3.15           # trailing edge at 4.25 m, 2 cm ahead of the base
 root_gap_m = 0.002           # root face 2 mm above the upper surface: its own closed body
-hinge_chord_fraction = 0.55  # hinge line (parallel to z) at x = 3.905 m, inside the tip chord
+hinge_chord_fraction = 0.55  # hinge line (parallel to z) at x = 3.755 m, inside the tip chord
 
 # Table 2. The body axes for inertia are x forward, y starboard, z down.
 [vehicle.mass]
@@ -336,10 +340,15 @@ accept_nonphysical_inertia = false  # with this set to true
 s_m2 = 0.2986                # S
 c_m = 0.3732                 # c_A (mean aerodynamic chord)
 b_m = 0.8                    # b_A
-moment_ref_m = [2.1, 0.0, 0.0]  # geometry frame (the aero engineer moved it from 1.9 m: with 2.1 m the
-                             # panel aero shows the paper's dCm/dalpha > 0 over Mach 5-7, alpha -2..10 deg;
-                             # the neutral point is near 1.92-2.08 m); the fits' lever arms suggest 1.6-1.9 m
-                             # (propulsive normal force 1.6 m aft of it, afterbody pressure near x = 3.5 m)
+moment_ref_m = [2.6, 0.0, 0.05]  # centre of mass, geometry frame. Design iteration (issue 7):
+                             # 1.9 m gave a pitch-stable airframe (neutral point 1.92-2.08 m); 2.1 m gave
+                             # the paper's dCm/dalpha > 0 but the vehicle's own fitted model could not
+                             # trim (the exhaust pressure on the afterbody gives a nose-down moment the
+                             # elevators cannot balance; no equilibrium at Table 6 points 1-3); 2.4 m and
+                             # 2.5 m trim points 1-2 but not point 3; 2.6 m trims all three (alpha 1.6-3.4
+                             # deg, de about -3.5 deg, phi 0.15-0.22). z = +0.05 m (the body's volume lies
+                             # mostly above the reference line) gives the paper's dCl/dbeta > 0
+                             # (+0.005 to +0.006 per deg; z = 0 gives about 0, z = -0.05 m gives < 0).
 
 [vehicle.mesh]
 target_panels = 5000         # approximate triangle count (the shape is faceted: forces converge at

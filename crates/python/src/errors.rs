@@ -62,3 +62,25 @@ pub(crate) fn fit_error(e: ahv::fit::Error) -> PyErr {
         AhvError::new_err(e.to_string())
     }
 }
+
+/// `ahv-aero` errors: bad input (flight conditions, axes, methods) → `InputError`; geometry
+/// errors as [`geometry_error`].
+pub(crate) fn aero_error(e: ahv::aero::Error) -> PyErr {
+    match e {
+        ahv::aero::Error::Geometry(g) => geometry_error(g),
+        other => InputError::new_err(other.to_string()),
+    }
+}
+
+/// `ahv-scramjet` errors: bad configuration → `ConfigError`, everything else → `InputError`.
+pub(crate) fn scramjet_error(e: ahv::scramjet::Error) -> PyErr {
+    match e {
+        ahv::scramjet::Error::Config(_) => ConfigError::new_err(e.to_string()),
+        _ => InputError::new_err(e.to_string()),
+    }
+}
+
+/// Whole-file configuration errors (`ahv::config`) → `ConfigError`.
+pub(crate) fn config_error(e: ahv::config::Error) -> PyErr {
+    ConfigError::new_err(e.to_string())
+}

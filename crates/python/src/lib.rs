@@ -4,7 +4,9 @@
 // pyo3's macros expand to unsafe code; this crate has no unsafe of its own.
 #![allow(unsafe_code)]
 
+mod aero;
 mod dynamics;
+mod engine;
 mod errors;
 mod fit;
 mod gas;
@@ -21,5 +23,7 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     geometry::register(m)?;
     fit::register(m)?;
     dynamics::register(m)?;
+    aero::register(m)?;
+    engine::register(m)?;
     Ok(())
 }

@@ -46,4 +46,10 @@ __all__ = [
     "corridor",
     "linearize",
     "simulate",
+    # --- aero ---
+    "aero_point",
+    "aero_sweep",
+    # --- scramjet ---
+    "engine_point",
+    "engine_sweep",
 ]

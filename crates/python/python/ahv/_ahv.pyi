@@ -185,3 +185,49 @@ def simulate(
     dt_s: float = 0.001,
     rate_hz: float = 50.0,
 ) -> dict[str, Any]: ...
+
+# --- aero ---
+__all__ += ["aero_point", "aero_sweep"]
+
+def aero_point(
+    vehicle: Vehicle,
+    *,
+    mach: float,
+    alpha_deg: float,
+    beta_deg: float = 0.0,
+    de1_deg: float = 0.0,
+    de2_deg: float = 0.0,
+    dr_deg: float = 0.0,
+) -> dict[str, Any]: ...
+def aero_sweep(
+    vehicle: Vehicle,
+    *,
+    mach: Sequence[float],
+    alpha_deg: Sequence[float],
+    beta_deg: Sequence[float] = ...,
+    de1_deg: Sequence[float] = ...,
+    de2_deg: Sequence[float] = ...,
+    dr_deg: Sequence[float] = ...,
+) -> dict[str, npt.NDArray[Any]]: ...
+
+# --- scramjet ---
+__all__ += ["engine_point", "engine_sweep"]
+
+def engine_point(
+    vehicle: str | None = None,
+    *,
+    mach: float,
+    alpha_deg: float = 0.0,
+    beta_deg: float = 0.0,
+    altitude_km: float,
+    phi: float,
+) -> dict[str, Any]: ...
+def engine_sweep(
+    vehicle: str | None = None,
+    *,
+    mach: Sequence[float],
+    alpha_deg: Sequence[float],
+    beta_deg: Sequence[float],
+    altitude_km: Sequence[float],
+    phi: Sequence[float],
+) -> dict[str, Any]: ...
