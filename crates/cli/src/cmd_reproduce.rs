@@ -293,6 +293,11 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
     // 4. The twelve fits (Table 5).
     let fitted = r.path("model_fitted.json");
     let fit_md = r.path("fit.md");
+    let fits_file = r.path("fits_extended.toml");
+    atomic_write(
+        Path::new(&fits_file),
+        ahv::fit::fitset::EXTENDED_FITS_TOML.as_bytes(),
+    )?;
     let fit = r.json(
         "fits",
         &with(
@@ -302,6 +307,8 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
                 &aero_csv,
                 "--engine",
                 &engine_csv,
+                "--fits",
+                &fits_file,
                 "--out",
                 &fitted,
                 "--report",
@@ -594,7 +601,10 @@ fn render_report(x: &ReportInputs<'_>) -> String {
     let _ = writeln!(
         w,
         "\n## Fits (Table 5)\n\nModel file: [model_fitted.json](model_fitted.json); full report \
-         with predicted-vs-data plots: [fit.md](fit.md).\n\n\
+         with predicted-vs-data plots: [fit.md](fit.md); term structures: \
+         [fits_extended.toml](fits_extended.toml) (Eqs. 2-13 in reading B, plus an even β² term in \
+         C_La, C_Da and C_ma: without it the sideslip drag of the vehicle's flat sides goes into \
+         the β = 0 constant of Eq. 3).\n\n\
          | coefficient | paper symbol | RE % (ours, Eq. 1) | RE % (paper Table 5) |\n|---|---|---|---|"
     );
     let re = x.fit.get("re_percent").cloned().unwrap_or(Value::Null);

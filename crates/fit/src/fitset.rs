@@ -14,6 +14,10 @@ use std::collections::BTreeMap;
 /// The built-in term-list file (reading B structures of paper-model.md §4).
 pub const BUILTIN_FITS_TOML: &str = include_str!("../data/fits.toml");
 
+/// The twelve fits with an even `beta_deg^2` term added to C_La, C_Da and C_ma
+/// (`data/fits_extended.toml`; the file says why). Used by `ahv reproduce`.
+pub const EXTENDED_FITS_TOML: &str = include_str!("../data/fits_extended.toml");
+
 /// Which table a fit reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -379,6 +383,22 @@ pub fn report_markdown(all: &FitAll, inputs: &str, figures: &[(String, String)])
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn extended_set_is_the_builtin_plus_sideslip_terms() {
+        let base = FitSet::builtin();
+        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
+        for name in crate::COEFFICIENTS {
+            let (b, e) = (base.get(name).unwrap(), ext.get(name).unwrap());
+            let extra: Vec<&String> = e.terms.iter().filter(|t| !b.terms.contains(t)).collect();
+            if ["c_lift_a", "c_drag_a", "c_pitch_a"].contains(&name) {
+                assert_eq!(extra, vec!["beta_deg^2"], "{name}");
+                assert_eq!(e.terms.len(), b.terms.len() + 1);
+            } else {
+                assert_eq!(e.terms, b.terms, "{name}");
+            }
+        }
+    }
     use super::*;
     use crate::model::ModelInputs;
     use crate::paper::Readings;
