@@ -9,9 +9,9 @@ use serde::{Deserialize, Serialize};
 pub struct Condition {
     /// Free-stream Mach number.
     pub mach: f64,
-    /// Angle of attack α [rad].
+    /// Angle of attack α \[rad\].
     pub alpha_rad: f64,
-    /// Sideslip angle β [rad].
+    /// Sideslip angle β \[rad\].
     pub beta_rad: f64,
 }
 

@@ -26,13 +26,13 @@ pub const CHUNK: usize = 1024;
 /// (geometry frame: x aft, y starboard, z up).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefGeometry {
-    /// Reference area S [m²].
+    /// Reference area S \[m²\].
     pub s_m2: f64,
-    /// Reference chord c_A [m] (pitching moment).
+    /// Reference chord c_A \[m\] (pitching moment).
     pub c_m: f64,
-    /// Reference span b_A [m] (rolling and yawing moments).
+    /// Reference span b_A \[m\] (rolling and yawing moments).
     pub b_m: f64,
-    /// Moment reference point in the geometry frame [m].
+    /// Moment reference point in the geometry frame \[m\].
     pub moment_ref_m: Vector3<f64>,
 }
 
@@ -58,11 +58,11 @@ impl RefGeometry {
 /// One panel as the kernel needs it (geometry frame).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PanelInput {
-    /// Centroid [m].
+    /// Centroid \[m\].
     pub centroid_m: Vector3<f64>,
     /// Outward unit normal.
     pub normal: Vector3<f64>,
-    /// Area [m²].
+    /// Area \[m²\].
     pub area_m2: f64,
 }
 
@@ -209,7 +209,7 @@ impl PanelSet {
     }
 
     /// Sum of area-weighted outward normals of all panels in the geometry frame, recovered from
-    /// the force factors (Σ A n̂; zero for a closed surface), in units of S [m²]·(1/S).
+    /// the force factors (Σ A n̂; zero for a closed surface), in units of S \[m²\]·(1/S).
     pub fn vector_area_over_s(&self) -> [f64; 3] {
         let mut a = [0.0; 3];
         for i in 0..self.len() {

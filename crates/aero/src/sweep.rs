@@ -65,11 +65,11 @@ pub struct ComponentPanels {
 /// wings, + trailing edge to port for the tail).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct DeflectionsRad {
-    /// δe1 [rad].
+    /// δe1 \[rad\].
     pub de1_rad: f64,
-    /// δe2 [rad].
+    /// δe2 \[rad\].
     pub de2_rad: f64,
-    /// δr [rad].
+    /// δr \[rad\].
     pub dr_rad: f64,
 }
 
@@ -281,15 +281,15 @@ pub fn point_with<S: MeshSource + ?Sized, L: PressureLaws>(
 pub struct SweepAxes {
     /// Mach numbers.
     pub mach: Vec<f64>,
-    /// Angles of attack [rad].
+    /// Angles of attack \[rad\].
     pub alpha_rad: Vec<f64>,
-    /// Sideslip angles [rad].
+    /// Sideslip angles \[rad\].
     pub beta_rad: Vec<f64>,
-    /// Left-wing deflections [rad].
+    /// Left-wing deflections \[rad\].
     pub de1_rad: Vec<f64>,
-    /// Right-wing deflections [rad].
+    /// Right-wing deflections \[rad\].
     pub de2_rad: Vec<f64>,
-    /// Tail deflections [rad].
+    /// Tail deflections \[rad\].
     pub dr_rad: Vec<f64>,
 }
 
@@ -358,15 +358,15 @@ impl SweepAxes {
 pub struct SweepRow {
     /// Mach number.
     pub mach: f64,
-    /// α [rad].
+    /// α \[rad\].
     pub alpha_rad: f64,
-    /// β [rad].
+    /// β \[rad\].
     pub beta_rad: f64,
-    /// δe1 [rad].
+    /// δe1 \[rad\].
     pub de1_rad: f64,
-    /// δe2 [rad].
+    /// δe2 \[rad\].
     pub de2_rad: f64,
-    /// δr [rad].
+    /// δr \[rad\].
     pub dr_rad: f64,
     /// Whole-vehicle coefficients.
     pub coefficients: Coefficients,

@@ -182,7 +182,7 @@ pub struct TrimCase {
     pub name: &'static str,
     /// Speed [m/s].
     pub speed_m_s: f64,
-    /// Altitude [km].
+    /// Altitude \[km\].
     pub altitude_km: f64,
     /// Expected (α°, δe°, δT), or `None` when no equilibrium exists in that reading.
     pub expected: Option<(f64, f64, f64)>,

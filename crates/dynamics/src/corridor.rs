@@ -20,7 +20,7 @@ use crate::trim::{TrimAxes, TrimOptions, TrimResult, TrimStatus, trim};
 pub struct CorridorOptions {
     /// Trim options (the limits are those of Eqs. 44–47).
     pub trim: TrimOptions,
-    /// Eq. 49 maximum dynamic pressure [Pa] (default 9e4).
+    /// Eq. 49 maximum dynamic pressure \[Pa\] (default 9e4).
     pub q_max_pa: f64,
     /// Eq. 50 maximum heating [W/m²] (default 7.9e5).
     pub heating_max_w_m2: f64,
@@ -55,7 +55,7 @@ pub const CONSTRAINTS: [&str; 7] = [
 pub struct CorridorCell {
     /// Speed [m/s].
     pub speed_m_s: f64,
-    /// Altitude [m].
+    /// Altitude \[m\].
     pub altitude_m: f64,
     /// The trim.
     pub trim: TrimResult,

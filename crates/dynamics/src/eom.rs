@@ -8,7 +8,7 @@ use nalgebra::Matrix3;
 
 /// Gravitational parameter of the Earth G·M [m³/s²] (WGS 84; not given by the paper).
 pub const G_M_M3_S2: f64 = 3.986_004_418e14;
-/// Radius of the spherical Earth R_E [m] (mean radius; part of the regression spec, dynamics.md §2).
+/// Radius of the spherical Earth R_E \[m\] (mean radius; part of the regression spec, dynamics.md §2).
 pub const R_E_M: f64 = 6_371_000.0;
 /// Standard gravity [m/s²], used to scale trim residuals.
 pub const G0_M_S2: f64 = 9.80665;
@@ -19,15 +19,15 @@ pub const G0_M_S2: f64 = 9.80665;
 pub struct State {
     /// Speed V [m/s].
     pub v_m_s: f64,
-    /// Flight-path angle μ, climb positive [rad].
+    /// Flight-path angle μ, climb positive \[rad\].
     pub mu_rad: f64,
-    /// Heading of the velocity χ, from north, clockwise [rad].
+    /// Heading of the velocity χ, from north, clockwise \[rad\].
     pub chi_rad: f64,
-    /// Distance from the Earth's centre R = R_E + H [m].
+    /// Distance from the Earth's centre R = R_E + H \[m\].
     pub radius_m: f64,
-    /// Longitude λ [rad].
+    /// Longitude λ \[rad\].
     pub longitude_rad: f64,
-    /// Latitude φ_lat [rad].
+    /// Latitude φ_lat \[rad\].
     pub latitude_rad: f64,
     /// Roll rate p [rad/s].
     pub p_rad_s: f64,
@@ -35,11 +35,11 @@ pub struct State {
     pub q_rad_s: f64,
     /// Yaw rate r [rad/s].
     pub r_rad_s: f64,
-    /// Roll Euler angle φ [rad].
+    /// Roll Euler angle φ \[rad\].
     pub phi_rad: f64,
-    /// Pitch Euler angle θ [rad].
+    /// Pitch Euler angle θ \[rad\].
     pub theta_rad: f64,
-    /// Yaw Euler angle ψ [rad].
+    /// Yaw Euler angle ψ \[rad\].
     pub psi_rad: f64,
 }
 
@@ -94,7 +94,7 @@ impl State {
             psi_rad: a[11],
         }
     }
-    /// Geometric altitude H = R − R_E [m].
+    /// Geometric altitude H = R − R_E \[m\].
     pub fn altitude_m(&self) -> f64 {
         self.radius_m - R_E_M
     }
@@ -107,11 +107,11 @@ impl State {
 /// Control inputs u = (δe1, δe2, δr, δT).
 #[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Controls {
-    /// Port elevon, trailing edge down positive [rad].
+    /// Port elevon, trailing edge down positive \[rad\].
     pub de1_rad: f64,
-    /// Starboard elevon [rad].
+    /// Starboard elevon \[rad\].
     pub de2_rad: f64,
-    /// Rudder, trailing edge to port positive [rad].
+    /// Rudder, trailing edge to port positive \[rad\].
     pub dr_rad: f64,
     /// Fuel equivalence ratio δT (throttle).
     pub phi: f64,
@@ -258,7 +258,7 @@ pub enum HeatingModel {
     SuttonGraves {
         /// Coefficient k (SI).
         k: f64,
-        /// Nose radius R_n [m].
+        /// Nose radius R_n \[m\].
         nose_radius_m: f64,
     },
 }
@@ -329,13 +329,13 @@ impl Default for VehicleOptions {
 /// The validated vehicle data the equations of motion use.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle6Dof {
-    /// Reference area S [m²].
+    /// Reference area S \[m²\].
     pub s_m2: f64,
-    /// Reference chord c_A [m].
+    /// Reference chord c_A \[m\].
     pub c_m: f64,
-    /// Reference span b_A [m].
+    /// Reference span b_A \[m\].
     pub b_m: f64,
-    /// Mass [kg] (constant; fuel used is logged, not fed back).
+    /// Mass \[kg\] (constant; fuel used is logged, not fed back).
     pub mass_kg: f64,
     /// Inertia and c1…c9.
     pub inertia: Inertia,
@@ -425,17 +425,17 @@ pub fn body_from_ned(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Matrix3<f64>
 /// Aerodynamic angles (α, β) and the velocity roll σ.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct AeroAngles {
-    /// Angle of attack α = atan2(w, u) [rad].
+    /// Angle of attack α = atan2(w, u) \[rad\].
     pub alpha_rad: f64,
-    /// Sideslip β = asin(v / V) [rad].
+    /// Sideslip β = asin(v / V) \[rad\].
     pub beta_rad: f64,
-    /// Velocity (bank) roll σ [rad].
+    /// Velocity (bank) roll σ \[rad\].
     pub sigma_rad: f64,
 }
 
 /// α, β, σ from the state by the DCM and atan2 (not the quadrant-ambiguous Eqs. 30–32):
 /// v_b = C_bn v_n with v_n = V(cosμ cosχ, cosμ sinχ, −sinμ); α = atan2(w, u), β = asin(v/V);
-/// C_wn = R3(β) R2(−α) C_bn, σ = atan2(C_wn[1][2], C_wn[2][2]).
+/// `C_wn = R3(β) R2(−α) C_bn`, `σ = atan2(C_wn[1][2], C_wn[2][2])`.
 pub fn aero_angles(x: &State) -> AeroAngles {
     let c = body_from_ned(x.phi_rad, x.theta_rad, x.psi_rad);
     let (smu, cmu) = x.mu_rad.sin_cos();
@@ -483,17 +483,17 @@ pub struct Evaluation {
     pub atmosphere: Atmosphere,
     /// Mach number V / a.
     pub mach: f64,
-    /// Dynamic pressure q∞ = ½ρV² [Pa].
+    /// Dynamic pressure q∞ = ½ρV² \[Pa\].
     pub dynamic_pressure_pa: f64,
     /// Stagnation heating rate [W/m²].
     pub heating_w_m2: f64,
-    /// Lift L [N].
+    /// Lift L \[N\].
     pub lift_n: f64,
-    /// Drag D [N].
+    /// Drag D \[N\].
     pub drag_n: f64,
-    /// Side force Y along +y of the wind axes [N].
+    /// Side force Y along +y of the wind axes \[N\].
     pub side_n: f64,
-    /// Thrust T along body x [N].
+    /// Thrust T along body x \[N\].
     pub thrust_n: f64,
     /// Fuel flow [kg/s].
     pub fuel_flow_kg_s: f64,

@@ -49,7 +49,7 @@ pub enum Error {
     NoTrim {
         /// Speed [m/s].
         speed_m_s: f64,
-        /// Altitude [km].
+        /// Altitude \[km\].
         altitude_km: f64,
         /// The trim status word.
         status: String,

@@ -32,7 +32,7 @@ pub const LQR_STATES: [&str; 9] = [
 pub struct LqrWeights {
     /// Largest acceptable deviation per coordinate of [`LQR_STATES`].
     pub state_scale: [f64; 9],
-    /// Largest acceptable deviation per input (δe1, δe2, δr [rad], δT).
+    /// Largest acceptable deviation per input (δe1, δe2, δr \[rad\], δT).
     pub input_scale: [f64; 4],
 }
 

@@ -3,9 +3,9 @@
 //! - `/ahv/state`, schema `ahv.State`: time, the twelve states (angles in degrees), controls, α, β,
 //!   σ, Mach, dynamic pressure, heating, thrust, lift, drag, fuel used;
 //! - `/tf`, schema `foxglove.FrameTransform`: `world` (ENU tangent plane at the start) →
-//!   `ahv_body` (FLU), rotation R_enu←flu = T·C_bnᵀ·D with T = [[0,1,0],[1,0,0],[0,0,−1]],
+//!   `ahv_body` (FLU), rotation R_enu←flu = T·C_bnᵀ·D with T = [\[0,1,0\],\[1,0,0\],[0,0,−1]],
 //!   D = diag(1, −1, −1); translation x_E = R_E cos φ_lat0 (λ − λ0), y_N = R_E (φ_lat − φ_lat0), z_U = H;
-//! - `/location`, schema `foxglove.LocationFix`: latitude, longitude [deg], altitude [m].
+//! - `/location`, schema `foxglove.LocationFix`: latitude, longitude \[deg\], altitude \[m\].
 //!
 //! `log_time` = `publish_time` = round(t·1e9) ns from the start of the run. A metadata record
 //! `trim` carries the initial condition.

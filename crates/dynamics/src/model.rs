@@ -10,17 +10,17 @@
 pub struct ForceInputs {
     /// Free-stream Mach number.
     pub mach: f64,
-    /// Angle of attack [rad].
+    /// Angle of attack \[rad\].
     pub alpha_rad: f64,
-    /// Sideslip [rad].
+    /// Sideslip \[rad\].
     pub beta_rad: f64,
-    /// Port elevon deflection, trailing edge down positive [rad].
+    /// Port elevon deflection, trailing edge down positive \[rad\].
     pub de1_rad: f64,
-    /// Starboard elevon deflection [rad].
+    /// Starboard elevon deflection \[rad\].
     pub de2_rad: f64,
-    /// Rudder, trailing edge to port positive [rad].
+    /// Rudder, trailing edge to port positive \[rad\].
     pub dr_rad: f64,
-    /// Geometric altitude [m].
+    /// Geometric altitude \[m\].
     pub altitude_m: f64,
     /// Fuel equivalence ratio δT.
     pub phi: f64,
@@ -50,13 +50,13 @@ pub struct ForceCoefficients {
 /// Reference geometry and mass data (Table 2 of the paper for the paper's model).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AirframeData {
-    /// Reference area S [m²].
+    /// Reference area S \[m²\].
     pub s_m2: f64,
-    /// Mean aerodynamic chord c_A [m].
+    /// Mean aerodynamic chord c_A \[m\].
     pub c_m: f64,
-    /// Reference span b_A [m].
+    /// Reference span b_A \[m\].
     pub b_m: f64,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass_kg: f64,
     /// I_x [kg·m²].
     pub ix_kg_m2: f64,
@@ -94,15 +94,15 @@ impl Interval {
 pub struct Validity {
     /// Mach range.
     pub mach: Interval,
-    /// Angle-of-attack range [rad].
+    /// Angle-of-attack range \[rad\].
     pub alpha_rad: Interval,
-    /// Sideslip range [rad].
+    /// Sideslip range \[rad\].
     pub beta_rad: Interval,
-    /// Elevon range (each of δe1, δe2) [rad].
+    /// Elevon range (each of δe1, δe2) \[rad\].
     pub de_rad: Interval,
-    /// Rudder range [rad].
+    /// Rudder range \[rad\].
     pub dr_rad: Interval,
-    /// Altitude range [m].
+    /// Altitude range \[m\].
     pub altitude_m: Interval,
     /// Fuel equivalence ratio range.
     pub phi: Interval,

@@ -73,9 +73,9 @@ pub struct InputEvent {
     pub channel: InputChannel,
     /// Shape.
     pub shape: InputShape,
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_s: f64,
-    /// Duration [s].
+    /// Duration \[s\].
     pub duration_s: f64,
     /// Amplitude [rad for surfaces; δT units for `phi`].
     pub amplitude: f64,
@@ -112,15 +112,15 @@ impl InputEvent {
 /// Options of [`simulate`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimOptions {
-    /// Duration [s].
+    /// Duration \[s\].
     pub duration_s: f64,
-    /// Integration step [s] (default 1e-3).
+    /// Integration step \[s\] (default 1e-3).
     pub dt_s: f64,
-    /// Log rate [Hz] (default 50).
+    /// Log rate \[Hz\] (default 50).
     pub log_rate_hz: f64,
     /// Input schedule.
     pub inputs: Vec<InputEvent>,
-    /// Stop when q exceeds this [Pa] (default 9e4, Eq. 49).
+    /// Stop when q exceeds this \[Pa\] (default 9e4, Eq. 49).
     pub q_max_pa: f64,
     /// Stop when heating exceeds this [W/m²] (default 7.9e5, Eq. 50).
     pub heating_max_w_m2: f64,
@@ -174,7 +174,7 @@ impl SimStatus {
 /// One logged sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: f64,
     /// State.
     pub state: State,
@@ -182,7 +182,7 @@ pub struct Sample {
     pub controls: Controls,
     /// Everything the equations computed at this sample.
     pub eval: Evaluation,
-    /// Fuel used since the start [kg].
+    /// Fuel used since the start \[kg\].
     pub fuel_used_kg: f64,
 }
 
@@ -191,7 +191,7 @@ pub struct Sample {
 pub struct SimResult {
     /// Why it ended.
     pub status: SimStatus,
-    /// Time of the last good state [s].
+    /// Time of the last good state \[s\].
     pub t_end_s: f64,
     /// Final state.
     pub final_state: State,
@@ -199,11 +199,11 @@ pub struct SimResult {
     pub steps: usize,
     /// Samples passed to the sink.
     pub samples: usize,
-    /// Largest |H − H0| seen at the samples [m].
+    /// Largest |H − H0| seen at the samples \[m\].
     pub max_altitude_deviation_m: f64,
     /// Largest |V − V0| seen at the samples [m/s].
     pub max_speed_deviation_m_s: f64,
-    /// Fuel used [kg].
+    /// Fuel used \[kg\].
     pub fuel_used_kg: f64,
     /// Detail of the stop (which quantity left which range).
     pub detail: Option<String>,

@@ -68,9 +68,9 @@ pub enum TrimAxes {
 /// Limits of Eqs. 44–47 (SI/radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrimLimits {
-    /// α range [rad] (Eq. 47; default −2…10°).
+    /// α range \[rad\] (Eq. 47; default −2…10°).
     pub alpha_rad: Interval,
-    /// Each elevon's range [rad] (Eqs. 44–45; default ±20°).
+    /// Each elevon's range \[rad\] (Eqs. 44–45; default ±20°).
     pub de_rad: Interval,
     /// δT range (Eq. 46; default 0…1, an assumption).
     pub phi: Interval,
@@ -95,7 +95,7 @@ pub struct TrimOptions {
     pub limits: TrimLimits,
     /// Iteration cap per start.
     pub max_iterations: usize,
-    /// A first guess (α [rad], δe [rad], δT) tried before the standard starts (continuation).
+    /// A first guess (α \[rad\], δe \[rad\], δT) tried before the standard starts (continuation).
     pub initial_guess: Option<(f64, f64, f64)>,
 }
 
@@ -113,15 +113,15 @@ impl Default for TrimOptions {
 /// One equilibrium (radians, δT).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TrimRoot {
-    /// α [rad].
+    /// α \[rad\].
     pub alpha_rad: f64,
-    /// β [rad].
+    /// β \[rad\].
     pub beta_rad: f64,
-    /// Symmetric elevon δe = (δe1 + δe2)/2 [rad].
+    /// Symmetric elevon δe = (δe1 + δe2)/2 \[rad\].
     pub de_rad: f64,
-    /// Differential elevon δa = (δe1 − δe2)/2 [rad].
+    /// Differential elevon δa = (δe1 − δe2)/2 \[rad\].
     pub da_rad: f64,
-    /// Rudder [rad].
+    /// Rudder \[rad\].
     pub dr_rad: f64,
     /// δT.
     pub phi: f64,
@@ -134,11 +134,11 @@ pub struct TrimResult {
     pub status: TrimStatus,
     /// Speed [m/s].
     pub speed_m_s: f64,
-    /// Geometric altitude [m].
+    /// Geometric altitude \[m\].
     pub altitude_m: f64,
     /// Mach number.
     pub mach: f64,
-    /// Dynamic pressure [Pa].
+    /// Dynamic pressure \[Pa\].
     pub dynamic_pressure_pa: f64,
     /// Heating rate [W/m²] (needs no trim).
     pub heating_w_m2: f64,

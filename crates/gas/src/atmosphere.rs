@@ -42,15 +42,15 @@ pub const M0_KG_MOL: f64 = 0.028_964_4;
 pub const R_US76_J_KG_K: f64 = R_STAR_J_MOL_K / M0_KG_MOL;
 /// Ratio of specific heats used for the speed of sound (US76).
 pub const GAMMA_US76: f64 = 1.4;
-/// Effective Earth radius r0 [m] for the geopotential conversion (US76).
+/// Effective Earth radius r0 \[m\] for the geopotential conversion (US76).
 pub const R0_M: f64 = 6_356_766.0;
-/// Sea-level pressure [Pa].
+/// Sea-level pressure \[Pa\].
 pub const P0_PA: f64 = 101_325.0;
-/// Sea-level temperature [K].
+/// Sea-level temperature \[K\].
 pub const T0_K: f64 = 288.15;
-/// Highest geometric altitude this model covers [m] (86 km; 84.852 km geopotential).
+/// Highest geometric altitude this model covers \[m\] (86 km; 84.852 km geopotential).
 pub const MAX_ALTITUDE_M: f64 = 86_000.0;
-/// Lowest geometric altitude this model covers [m] (sea level).
+/// Lowest geometric altitude this model covers \[m\] (sea level).
 pub const MIN_ALTITUDE_M: f64 = 0.0;
 
 /// Layer bases: geopotential altitude H_b [m] and lapse rate L_b [K/m] (US76 Table 4).
@@ -89,9 +89,9 @@ fn layer_state(tb: f64, pb: f64, lb: f64, dh: f64) -> (f64, f64) {
 /// The atmosphere at one altitude (SI).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Atmosphere {
-    /// Static temperature [K].
+    /// Static temperature \[K\].
     pub temperature_k: f64,
-    /// Static pressure [Pa].
+    /// Static pressure \[Pa\].
     pub pressure_pa: f64,
     /// Density [kg/m³].
     pub density_kg_m3: f64,
@@ -109,7 +109,7 @@ pub enum AtmosphereError {
          ({MIN_ALTITUDE_M} to {MAX_ALTITUDE_M} m geometric, i.e. 0 to 86 km)"
     )]
     AltitudeOutOfRange {
-        /// The altitude that was asked for [m].
+        /// The altitude that was asked for \[m\].
         altitude_m: f64,
     },
     /// A density to invert is not finite or outside the range the model covers.
@@ -127,12 +127,12 @@ pub enum AtmosphereError {
     },
 }
 
-/// Geopotential altitude [m] of a geometric altitude `altitude_m` [m] (US76 Eq. 18).
+/// Geopotential altitude \[m\] of a geometric altitude `altitude_m` \[m\] (US76 Eq. 18).
 pub fn geopotential_m(altitude_m: f64) -> f64 {
     R0_M * altitude_m / (R0_M + altitude_m)
 }
 
-/// US Standard Atmosphere 1976 at geometric altitude `altitude_m` [m], 0 to 86 000 m.
+/// US Standard Atmosphere 1976 at geometric altitude `altitude_m` \[m\], 0 to 86 000 m.
 ///
 /// # Errors
 /// [`AtmosphereError::AltitudeOutOfRange`] for a non-finite altitude or one outside 0–86 km.
@@ -153,7 +153,7 @@ pub fn us76(altitude_m: f64) -> Result<Atmosphere, AtmosphereError> {
     })
 }
 
-/// The geometric altitude [m] at which the US76 density equals `density_kg_m3` (bisection; the
+/// The geometric altitude \[m\] at which the US76 density equals `density_kg_m3` (bisection; the
 /// density falls monotonically with altitude). Used for the q and heating floors of the flight
 /// corridor. Accurate to 1e-6 m.
 ///
