@@ -705,15 +705,23 @@ fn render_report(x: &ReportInputs<'_>) -> String {
                 let _ = writeln!(w, "| {re:.5} | {im:.5} |");
             }
         }
-        let _ = writeln!(
-            w,
-            "\nClosed-loop simulation from trim at point 1 (`ahv simulate`): log \
-             [flight_{tag}.mcap](flight_{tag}.mcap) (open in Foxglove), time histories:\n\n\
-             ![time histories](flight_{tag}.svg)\n\nstatus: {}; max |ΔH| = {} m; max |ΔV| = {} m/s.\n",
-            text(&run.simulation, "status"),
-            fmt(num(&run.simulation, "max_altitude_deviation_m"), 2),
-            fmt(num(&run.simulation, "max_speed_deviation_m_s"), 3),
-        );
+        if run.simulation.get("error").is_none() {
+            let _ = writeln!(
+                w,
+                "\nClosed-loop simulation from trim at point 1 (`ahv simulate`): log \
+                 [flight_{tag}.mcap](flight_{tag}.mcap) (open in Foxglove), time histories:\n\n\
+                 ![time histories](flight_{tag}.svg)\n\nstatus: {}; max |ΔH| = {} m; max |ΔV| = {} m/s.\n",
+                text(&run.simulation, "status"),
+                fmt(num(&run.simulation, "max_altitude_deviation_m"), 2),
+                fmt(num(&run.simulation, "max_speed_deviation_m_s"), 3),
+            );
+        } else {
+            let _ = writeln!(
+                w,
+                "\nClosed-loop simulation from trim at point 1 (`ahv simulate`): not available: {}\n",
+                text(&run.simulation, "error").trim().replace('\n', " "),
+            );
+        }
     }
 
     let _ = writeln!(

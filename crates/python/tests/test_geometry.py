@@ -20,7 +20,7 @@ W_BODY = 0.5842
 def default_extents():
     """Bounding box of the default vehicle from its TOML values alone (no mesh)."""
     wing_span, gap = 0.33, 0.002
-    tail_top = 0.2 + 0.002 + 0.35
+    tail_top = 0.2 + 0.002 + 0.45  # default tail height (config [vehicle.tail] height_m)
     return (
         np.array([0.0, -(W_BODY / 2 + gap + wing_span), -0.4]),
         np.array([L_BODY, W_BODY / 2 + gap + wing_span, tail_top]),
