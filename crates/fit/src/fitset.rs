@@ -385,15 +385,20 @@ pub fn report_markdown(all: &FitAll, inputs: &str, figures: &[(String, String)])
 mod tests {
 
     #[test]
-    fn extended_set_is_the_builtin_plus_sideslip_terms() {
+    fn extended_set_is_the_builtin_plus_sideslip_and_rudder_terms() {
         let base = FitSet::builtin();
         let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
         for name in crate::COEFFICIENTS {
             let (b, e) = (base.get(name).unwrap(), ext.get(name).unwrap());
             let extra: Vec<&String> = e.terms.iter().filter(|t| !b.terms.contains(t)).collect();
-            if ["c_lift_a", "c_drag_a", "c_pitch_a"].contains(&name) {
-                assert_eq!(extra, vec!["beta_deg^2"], "{name}");
-                assert_eq!(e.terms.len(), b.terms.len() + 1);
+            let want: Vec<&str> = match name {
+                "c_lift_a" => vec!["beta_deg^2"],
+                "c_drag_a" | "c_pitch_a" => vec!["beta_deg^2", "dr_deg^2"],
+                _ => vec![],
+            };
+            if !want.is_empty() {
+                assert_eq!(extra, want, "{name}");
+                assert_eq!(e.terms.len(), b.terms.len() + want.len());
             } else {
                 assert_eq!(e.terms, b.terms, "{name}");
             }
