@@ -29,7 +29,13 @@ VPY="$PWD/.venv/bin/python"
 "$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy
 
 step "Python: build and install the wheel"
-"$VPY" -m pip install --quiet --force-reinstall --no-deps ./crates/python
+# maturin builds the abi3 wheel in the workspace target dir (reusing the release dependencies of
+# the CLI build above); `pip install ./crates/python` (PEP 517, maturin backend) builds the same
+# wheel in an isolated environment and works too, only slower.
+rm -rf target/wheels
+"$PWD/.venv/bin/maturin" build --release -m crates/python/Cargo.toml --out target/wheels
+WHEEL=$(ls target/wheels/ahv-*.whl | head -n 1)
+"$VPY" -m pip install --quiet --force-reinstall --no-deps "$WHEEL"
 
 step "Python: pytest"
 "$VPY" -m pytest -q crates/python/tests
