@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::kernel::{GroupSums, PanelSet};
-use crate::methods::{MachConstants, Method, pressure_coefficient_sin};
+use crate::methods::{MachConstants, Method, cp_sin_inlined};
 use crate::sweep::{PartKind, PressureLaws};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -175,18 +175,33 @@ impl PressureLaws for MethodLaws {
         g: usize,
         v: [f64; 3],
     ) -> GroupSums {
-        let (w, l) = (c.windward, c.leeward);
-        set.integrate_group(
-            g,
-            v,
-            move |s| {
-                let p = pressure_coefficient_sin(w, s, k);
-                (p.cp, p.fallback)
-            },
-            move |s| {
-                let p = pressure_coefficient_sin(l, s, k);
-                (p.cp, p.fallback)
-            },
-        )
+        // The common pairs get a panel loop of their own with the methods as constants, so
+        // that the method dispatch folds away (measured: `cargo bench --bench aero`); every
+        // other pair runs the same code with the dispatch per panel.
+        macro_rules! run {
+            ($w:expr, $l:expr) => {
+                set.integrate_group(
+                    g,
+                    v,
+                    move |s| {
+                        let p = cp_sin_inlined($w, s, k);
+                        (p.cp, p.fallback)
+                    },
+                    move |s| {
+                        let p = cp_sin_inlined($l, s, k);
+                        (p.cp, p.fallback)
+                    },
+                )
+            };
+        }
+        use Method::{DahlemBuck, Newtonian, PrandtlMeyer, TangentCone, TangentWedge};
+        match (c.windward, c.leeward) {
+            (DahlemBuck, PrandtlMeyer) => run!(DahlemBuck, PrandtlMeyer),
+            (TangentCone, PrandtlMeyer) => run!(TangentCone, PrandtlMeyer),
+            (TangentWedge, PrandtlMeyer) => run!(TangentWedge, PrandtlMeyer),
+            (Newtonian, PrandtlMeyer) => run!(Newtonian, PrandtlMeyer),
+            (PrandtlMeyer, PrandtlMeyer) => run!(PrandtlMeyer, PrandtlMeyer),
+            (w, l) => run!(w, l),
+        }
     }
 }

@@ -45,11 +45,11 @@
 //! of (sin 4δ)^{−3/4}; this module follows HABP/PDAS (tested: 0.08127 at M 6, 10°, not Tudat's
 //! 0.0890).
 
-use ahv_gas::cone::{ConeTable, slender_cone_cp};
+use ahv_gas::cone::{ConeTable, SlenderCone, slender_cone_cp};
 use ahv_gas::normal_shock::cp_max;
 use ahv_gas::oblique_shock::{ShockStatus, oblique_shock, theta_max};
 use ahv_gas::prandtl_meyer::{expand_unchecked, nu, nu_max};
-use ahv_gas::table::UniformCubic;
+use ahv_gas::table::{PowTable, UniformCubic};
 use ahv_gas::{Error, check_gamma, out_of_range};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
@@ -257,7 +257,7 @@ enum Map {
 }
 
 impl Map {
-    #[inline]
+    #[inline(always)]
     fn x(self, s: f64) -> f64 {
         match self {
             Map::Linear => s,
@@ -322,7 +322,7 @@ impl SinTable {
     }
 
     /// The tabulated value (`s` within [lo, last hi]; clamped otherwise).
-    #[inline]
+    #[inline(always)]
     fn eval(&self, s: f64) -> f64 {
         for seg in &self.segs {
             if s <= seg.hi {
@@ -376,6 +376,11 @@ pub struct MachConstants {
     s_vac: f64,
     s_habp_detach: f64,
     habp_blend: HabpBlend,
+    /// x ↦ x^{2+n} of the Dahlem–Buck small-angle law.
+    db_pow: PowTable,
+    /// s ↦ (δ_deg/s)^n on [0, s_db_clamp] (smooth; δ_deg/s → 180/π at 0).
+    db_ratio: UniformCubic,
+    slender: SlenderCone,
     db: SinTable,
     db_unc: SinTable,
     wedge: SinTable,
@@ -438,6 +443,22 @@ impl MachConstants {
             s_vac,
             s_habp_detach: habp_detach_sin(mach, g),
             habp_blend: HabpBlend::new(mach, g),
+            db_pow: PowTable::new(2.0 + db_n),
+            db_ratio: {
+                let ys: Vec<f64> = (0..=64)
+                    .map(|j| {
+                        let s = s_db_clamp * j as f64 / 64.0;
+                        let r = if j == 0 {
+                            180.0 / PI
+                        } else {
+                            s.asin().to_degrees() / s
+                        };
+                        r.powf(db_n)
+                    })
+                    .collect();
+                UniformCubic::from_samples(0.0, s_db_clamp, &ys)
+            },
+            slender: SlenderCone::new(mach, g),
             db: SinTable { segs: Vec::new() },
             db_unc: SinTable { segs: Vec::new() },
             wedge: SinTable { segs: Vec::new() },
@@ -539,6 +560,9 @@ impl Clone for MachConstants {
             db_unc: self.db_unc.clone(),
             wedge: self.wedge.clone(),
             habp_blend: self.habp_blend,
+            db_pow: self.db_pow.clone(),
+            db_ratio: self.db_ratio.clone(),
+            slender: self.slender,
             habp: self.habp.clone(),
             pm: self.pm.clone(),
             cone: self.cone.clone(),
@@ -556,6 +580,13 @@ pub fn pressure_coefficient(method: Method, delta_rad: f64, k: &MachConstants) -
 /// per-Mach tables. `sin_delta` outside [−1, 1] is clamped; NaN gives Cp = 0.
 #[inline]
 pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
+    cp_sin_inlined(method, sin_delta, k)
+}
+
+/// [`pressure_coefficient_sin`], always inlined: the panel loop calls it with a constant
+/// `method` so that the method dispatch folds away (see `MethodLaws::integrate`).
+#[inline(always)]
+pub(crate) fn cp_sin_inlined(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
     let s = sin_delta.clamp(-1.0, 1.0);
     let m = k.mach;
     let g = k.gamma;
@@ -602,7 +633,7 @@ pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstant
                 let b = &k.habp_blend;
                 let big_s = m * s;
                 if big_s <= b.s0 {
-                    PanelCp::ok(slender_cone_cp(m, s / (1.0 - s * s).sqrt(), g))
+                    PanelCp::ok(k.slender.cp(s / (1.0 - s * s).sqrt()))
                 } else if big_s < b.sf {
                     if b.detached_at_sf {
                         PanelCp::fell_back(b.cp_f)
@@ -662,12 +693,21 @@ pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstant
 }
 
 /// Dahlem–Buck (corrected) below the clamp angle: Cp = 5 s² (1 + a δ_deg^n), written as
-/// 5s² + 5a·s^{2+n}·(δ_deg/s)^n so that tiny s gives 0, not 0·∞.
-#[inline]
+/// 5s² + 5a·s^{2+n}·(δ_deg/s)^n so that tiny s gives 0, not 0·∞; s^{2+n} from the
+/// exponent-split [`PowTable`] and the smooth (δ_deg/s)^n from a cubic table (no `powf`,
+/// `asin` per panel; [`db_small_direct`] is the reference, tested to 1e−10 relative).
+#[inline(always)]
 fn db_small(s: f64, k: &MachConstants) -> f64 {
+    5.0 * s * s + 5.0 * k.db_a * k.db_pow.eval(s) * k.db_ratio.eval(s)
+}
+
+/// [`db_small`] by `powf` and `asin` (the test reference).
+#[cfg(test)]
+fn db_small_direct(s: f64, k: &MachConstants) -> f64 {
     let ratio = s.asin().to_degrees() / s;
     5.0 * s * s + 5.0 * k.db_a * s.powf(2.0 + k.db_n) * ratio.powf(k.db_n)
 }
+
 
 /// The direct (untabulated) Cp of `method` at `delta_rad`, the reference the tables are tested
 /// against (slow: inverse trigonometry, shock solves, Taylor–Maccoll shooting).
@@ -1158,6 +1198,24 @@ mod tests {
                     ((habp - tm) / tm).abs() < 0.01,
                     "M {m} δ {d_deg}: {habp} vs {tm}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn small_angle_laws_match_their_direct_forms() {
+        // Dahlem–Buck below the clamp (table powers vs powf/asin) and the slender cone (table
+        // ln vs ln), on a log-spaced grid down to δ = 1e-12 rad: 1e-10 relative.
+        for m in [1.1, 2.0, 5.0, 6.0, 7.0, 12.0, 30.0] {
+            let kk = k(m);
+            let cone = SlenderCone::new(m, 1.4);
+            for i in 0..=2000 {
+                let s = kk.s_db_clamp * 10f64.powf(-10.0 * i as f64 / 2000.0);
+                let (t, r) = (db_small(s, &kk), db_small_direct(s, &kk));
+                assert!((t - r).abs() <= 1e-10 * r.abs(), "DB M {m} s {s}: {t} vs {r}");
+                let tn = s / (1.0 - s * s).sqrt();
+                let (t, r) = (cone.cp(tn), slender_cone_cp(m, tn, 1.4));
+                assert!((t - r).abs() <= 1e-10 * r.abs(), "cone M {m} s {s}: {t} vs {r}");
             }
         }
     }

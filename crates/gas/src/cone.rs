@@ -33,7 +33,8 @@ use crate::error::{Result, check_gamma, check_mach, out_of_range};
 use crate::isentropic::psi;
 use crate::oblique_shock::{ShockStatus, mach_angle, oblique_shock, oblique_shock_from_beta};
 use crate::solve::illinois;
-use crate::table::UniformCubic;
+use crate::table::{LnTable, UniformCubic};
+use std::sync::LazyLock;
 use std::f64::consts::FRAC_PI_2;
 
 /// The conical flow over a sharp cone.
@@ -316,14 +317,51 @@ pub fn taylor_maccoll(m_inf: f64, cone_half_angle_rad: f64, gamma: f64) -> Resul
 /// Φ = ln 2 − ln(Bt), A_m = 3.25M² + 0.5 + (γ+1)M⁴/B², B5 = 5M² − 1,
 /// Cp = t²[2Φ − 1 + t²(3(BΦ)² − B5Φ + A_m)].
 pub fn slender_cone_cp(m_inf: f64, tan_delta: f64, gamma: f64) -> f64 {
-    let m2 = m_inf * m_inf;
-    let b2 = m2 - 1.0;
-    let bb = b2.sqrt();
-    let t = tan_delta;
-    let phi = std::f64::consts::LN_2 - (bb * t).ln();
-    let am = 3.25 * m2 + 0.5 + (gamma + 1.0) * m2 * m2 / b2;
-    let b5 = 5.0 * m2 - 1.0;
-    t * t * (2.0 * phi - 1.0 + t * t * (3.0 * b2 * phi * phi - b5 * phi + am))
+    let c = SlenderCone::new(m_inf, gamma);
+    c.cp_with_ln(tan_delta, tan_delta.ln())
+}
+
+/// [`slender_cone_cp`] with its per-Mach constants hoisted, for panel loops: ln t comes from
+/// the exponent-split [`LnTable`] (≈ 1e−12 absolute against `ln`), so one evaluation is algebra
+/// and one table lookup.
+#[derive(Clone, Copy, Debug)]
+pub struct SlenderCone {
+    /// ln 2 − ln B.
+    c0: f64,
+    /// B² = M² − 1.
+    b2: f64,
+    /// 5M² − 1.
+    b5: f64,
+    am: f64,
+    ln: &'static LnTable,
+}
+
+impl SlenderCone {
+    /// Constants for free-stream Mach `m_inf` (> 1) and γ.
+    pub fn new(m_inf: f64, gamma: f64) -> Self {
+        static LN: LazyLock<LnTable> = LazyLock::new(LnTable::new);
+        let m2 = m_inf * m_inf;
+        let b2 = m2 - 1.0;
+        Self {
+            c0: std::f64::consts::LN_2 - 0.5 * b2.ln(),
+            b2,
+            b5: 5.0 * m2 - 1.0,
+            am: 3.25 * m2 + 0.5 + (gamma + 1.0) * m2 * m2 / b2,
+            ln: &LN,
+        }
+    }
+
+    /// Cp at t = tan δ > 0.
+    #[inline(always)]
+    pub fn cp(&self, tan_delta: f64) -> f64 {
+        self.cp_with_ln(tan_delta, self.ln.eval(tan_delta))
+    }
+
+    #[inline(always)]
+    fn cp_with_ln(&self, t: f64, ln_t: f64) -> f64 {
+        let phi = self.c0 - ln_t;
+        t * t * (2.0 * phi - 1.0 + t * t * (3.0 * self.b2 * phi * phi - self.b5 * phi + self.am))
+    }
 }
 
 /// Per-Mach table of the Taylor–Maccoll surface Cp against s = sin δ (see the module doc).

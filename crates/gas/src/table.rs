@@ -4,6 +4,11 @@
 //! On each interval the cubic is the Lagrange interpolant through the four nearest samples
 //! (shifted inward at the ends), so the error is O(h⁴ f'''') everywhere including the end
 //! intervals; the table is continuous (C⁰), with O(h³) slope jumps.
+//!
+//! [`PowTable`] (x^p) and [`LnTable`] (ln x) split x into its binary exponent and mantissa
+//! (read from the bits) and tabulate only the mantissa on [1, 2], so that power laws with a
+//! singular derivative at 0 (Dahlem–Buck's δ^{2+n}, the slender cone's δ² ln δ) cost a table
+//! lookup, not a `powf`/`ln`, per panel; both agree with the library functions to ≈ 1e−12.
 
 /// A function of one variable tabulated on a uniform grid, cubic per interval.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +94,108 @@ impl UniformCubic {
     }
 }
 
+/// Exponent and mantissa of a positive normal `x`: `x = 2^e · m`, `m ∈ [1, 2)`.
+#[inline]
+fn split_exponent(x: f64) -> (i64, f64) {
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
+    (e, m)
+}
+
+/// Intervals of the mantissa tables of [`PowTable`] and [`LnTable`] (error ≈ 1e-12 relative).
+const MANTISSA_INTERVALS: usize = 512;
+
+/// Smallest binary exponent the per-exponent table of [`PowTable`] covers (x ≥ 2^−64 ≈ 5e−20);
+/// below it, and above 1, [`PowTable::eval`] calls `powf`.
+const POW_MIN_EXPONENT: i64 = -64;
+/// 2^−64.
+const POW_MIN_X: f64 = 1.0 / 18_446_744_073_709_551_616.0;
+
+/// x^p for x ∈ (0, 1] without `powf` per call: with x = 2^e·m (m ∈ [1, 2), read from the bits),
+/// x^p = (2^p)^e · m^p, the first factor from a table over e ∈ [−64, 0] and m^p from a
+/// [`UniformCubic`] on [1, 2] (512 intervals, ≈ 1e−12 relative; tested against `powf`).
+/// Used for the Dahlem–Buck small-angle law, Cp ∝ δ^{2+n} with a per-Mach exponent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PowTable {
+    p: f64,
+    /// `pow2[k] = 2^(−k p)`.
+    pow2: Vec<f64>,
+    mantissa: UniformCubic,
+}
+
+impl PowTable {
+    /// The table of x ↦ x^p (any finite p).
+    ///
+    /// # Panics
+    /// If `p` is not finite (a bug in the caller: the exponents are per-Mach constants).
+    pub fn new(p: f64) -> Self {
+        assert!(p.is_finite(), "PowTable needs a finite exponent");
+        let pow2 = (0..=-POW_MIN_EXPONENT)
+            .map(|k| 2f64.powf(-(k as f64) * p))
+            .collect();
+        let ys: Vec<f64> = (0..=MANTISSA_INTERVALS)
+            .map(|j| (1.0 + j as f64 / MANTISSA_INTERVALS as f64).powf(p))
+            .collect();
+        Self {
+            p,
+            pow2,
+            mantissa: UniformCubic::from_samples(1.0, 2.0, &ys),
+        }
+    }
+
+    /// The exponent p.
+    pub fn exponent(&self) -> f64 {
+        self.p
+    }
+
+    /// x^p; `powf` outside [2^−64, 1] (and for NaN).
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        if !(x >= POW_MIN_X && x <= 1.0) {
+            return x.powf(self.p);
+        }
+        let (e, m) = split_exponent(x);
+        self.pow2[(-e) as usize] * self.mantissa.eval(m)
+    }
+}
+
+/// ln x without `ln` per call: with x = 2^e·m (m ∈ [1, 2)), ln x = e ln 2 + ln m, ln m from a
+/// [`UniformCubic`] on [1, 2] (512 intervals, ≈ 2e−12 absolute; tested against `ln`). Used for
+/// the slender-body cone law, Cp ∝ δ² ln δ. Zero, subnormal, infinite and NaN arguments go to `ln`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LnTable {
+    mantissa: UniformCubic,
+}
+
+impl Default for LnTable {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl LnTable {
+    /// The table (about 16 kB).
+    pub fn new() -> Self {
+        let ys: Vec<f64> = (0..=MANTISSA_INTERVALS)
+            .map(|j| (1.0 + j as f64 / MANTISSA_INTERVALS as f64).ln())
+            .collect();
+        Self {
+            mantissa: UniformCubic::from_samples(1.0, 2.0, &ys),
+        }
+    }
+
+    /// ln x.
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        if !(x.is_normal() && x > 0.0) {
+            return x.ln();
+        }
+        let (e, m) = split_exponent(x);
+        e as f64 * std::f64::consts::LN_2 + self.mantissa.eval(m)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -111,5 +218,40 @@ mod tests {
             let x = k as f64 * 1e-3;
             assert!((t.eval(x) - x.sin()).abs() < 1e-6);
         }
+    }
+
+    #[test]
+    fn pow_table_matches_powf() {
+        for p in [0.3, 0.48, 0.85, 1.0, 2.5, -0.7] {
+            let t = PowTable::new(p);
+            let mut worst = 0.0f64;
+            for k in 0..=20_000 {
+                // x from 1e-21 to 1, log-spaced, off the binary boundaries and on them.
+                let x = 10f64.powf(-21.0 * k as f64 / 20_000.0);
+                for x in [x, 2f64.powi(-(k % 70) as i32)] {
+                    let r = x.powf(p);
+                    worst = worst.max((t.eval(x) - r).abs() / r);
+                }
+            }
+            assert!(worst < 1e-11, "p {p}: worst relative error {worst:e}");
+            assert_eq!(t.eval(1.0), 1.0);
+            assert!(t.eval(f64::NAN).is_nan());
+        }
+    }
+
+    #[test]
+    fn ln_table_matches_ln() {
+        let t = LnTable::new();
+        let mut worst = 0.0f64;
+        for k in 0..=20_000 {
+            let x = 10f64.powf(-300.0 + 600.0 * k as f64 / 20_000.0);
+            for x in [x, 2f64.powi(k % 200 - 100), 1.0 + k as f64 * 5e-5] {
+                worst = worst.max((t.eval(x) - x.ln()).abs());
+            }
+        }
+        assert!(worst < 1e-11, "worst absolute error {worst:e}");
+        assert_eq!(t.eval(1.0), 0.0);
+        assert_eq!(t.eval(0.0), f64::NEG_INFINITY);
+        assert!(t.eval(-1.0).is_nan());
     }
 }
