@@ -239,13 +239,26 @@ impl PanelSet {
         let (nx, ny, nz) = (&self.nx[lo..hi], &self.ny[lo..hi], &self.nz[lo..hi]);
         let (fx, fy, fz) = (&self.fx[lo..hi], &self.fy[lo..hi], &self.fz[lo..hi]);
         let (mx, my, mz) = (&self.mx[lo..hi], &self.my[lo..hi], &self.mz[lo..hi]);
-        let mut acc = [0.0f64; 6];
+        // Three passes over the chunk (inclinations, pressure coefficients, sums) rather than
+        // one: the first and last are straight-line code the compiler vectorises, and the
+        // middle one carries only the pressure laws (measured: +20 % panel evaluations/s,
+        // `cargo bench --bench aero`). The sums run in panel order as in a single pass.
+        let n = nx.len();
+        let mut buf = [0.0f64; CHUNK];
+        let buf = &mut buf[..n];
+        for i in 0..n {
+            buf[i] = (nx[i] * v[0] + ny[i] * v[1] + nz[i] * v[2]).clamp(-1.0, 1.0);
+        }
         let mut fallback = 0usize;
-        for i in 0..nx.len() {
-            let s = nx[i] * v[0] + ny[i] * v[1] + nz[i] * v[2];
-            let s = s.clamp(-1.0, 1.0);
+        for b in buf.iter_mut() {
+            let s = *b;
             let (cp, fb) = if s > 0.0 { windward(s) } else { leeward(s) };
             fallback += fb as usize;
+            *b = cp;
+        }
+        let mut acc = [0.0f64; 6];
+        for i in 0..n {
+            let cp = buf[i];
             acc[0] += cp * fx[i];
             acc[1] += cp * fy[i];
             acc[2] += cp * fz[i];

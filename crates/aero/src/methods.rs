@@ -378,8 +378,8 @@ pub struct MachConstants {
     habp_blend: HabpBlend,
     /// x ↦ x^{2+n} of the Dahlem–Buck small-angle law.
     db_pow: PowTable,
-    /// s ↦ (δ_deg/s)^n on [0, s_db_clamp] (smooth; δ_deg/s → 180/π at 0).
-    db_ratio: UniformCubic,
+    /// s ↦ (δ_deg/s)^n below the clamp.
+    db_ratio: DbRatio,
     slender: SlenderCone,
     db: SinTable,
     db_unc: SinTable,
@@ -444,20 +444,7 @@ impl MachConstants {
             s_habp_detach: habp_detach_sin(mach, g),
             habp_blend: HabpBlend::new(mach, g),
             db_pow: PowTable::new(2.0 + db_n),
-            db_ratio: {
-                let ys: Vec<f64> = (0..=64)
-                    .map(|j| {
-                        let s = s_db_clamp * j as f64 / 64.0;
-                        let r = if j == 0 {
-                            180.0 / PI
-                        } else {
-                            s.asin().to_degrees() / s
-                        };
-                        r.powf(db_n)
-                    })
-                    .collect();
-                UniformCubic::from_samples(0.0, s_db_clamp, &ys)
-            },
+            db_ratio: DbRatio::new(db_n),
             slender: SlenderCone::new(mach, g),
             db: SinTable { segs: Vec::new() },
             db_unc: SinTable { segs: Vec::new() },
@@ -561,7 +548,7 @@ impl Clone for MachConstants {
             wedge: self.wedge.clone(),
             habp_blend: self.habp_blend,
             db_pow: self.db_pow.clone(),
-            db_ratio: self.db_ratio.clone(),
+            db_ratio: self.db_ratio,
             slender: self.slender,
             habp: self.habp.clone(),
             pm: self.pm.clone(),
@@ -694,11 +681,42 @@ pub(crate) fn cp_sin_inlined(method: Method, sin_delta: f64, k: &MachConstants) 
 
 /// Dahlem–Buck (corrected) below the clamp angle: Cp = 5 s² (1 + a δ_deg^n), written as
 /// 5s² + 5a·s^{2+n}·(δ_deg/s)^n so that tiny s gives 0, not 0·∞; s^{2+n} from the
-/// exponent-split [`PowTable`] and the smooth (δ_deg/s)^n from a cubic table (no `powf`,
+/// exponent-split [`PowTable`] and the smooth (δ_deg/s)^n from its series (no `powf`,
 /// `asin` per panel; [`db_small_direct`] is the reference, tested to 1e−10 relative).
 #[inline(always)]
 fn db_small(s: f64, k: &MachConstants) -> f64 {
     5.0 * s * s + 5.0 * k.db_a * k.db_pow.eval(s) * k.db_ratio.eval(s)
+}
+
+/// (δ_deg/s)^n = (180/π)^n (asin s / s)^n for s below the Dahlem–Buck clamp (s ≤ 0.0396,
+/// w = s² ≤ 1.6e−3), as its series R₀(1 + c₁w + c₂w² + c₃w³): with asin s/s = 1 + w/6 +
+/// 3w²/40 + 5w³/112 + …, ln of it L = w/6 + a₄w² + a₆w³ (a₄ = 3/40 − 1/72,
+/// a₆ = 5/112 − 1/80 + 1/648) and exp(nL) to third order. Truncation O(w⁴) ≤ 1e−11 relative.
+#[derive(Clone, Copy, Debug)]
+struct DbRatio {
+    r0: f64,
+    c: [f64; 3],
+}
+
+impl DbRatio {
+    fn new(n: f64) -> Self {
+        let a4 = 3.0 / 40.0 - 1.0 / 72.0;
+        let a6 = 5.0 / 112.0 - 1.0 / 80.0 + 1.0 / 648.0;
+        Self {
+            r0: (180.0 / PI).powf(n),
+            c: [
+                n / 6.0,
+                n * a4 + n * n / 72.0,
+                n * a6 + n * n * a4 / 6.0 + n * n * n / 1296.0,
+            ],
+        }
+    }
+
+    #[inline(always)]
+    fn eval(&self, s: f64) -> f64 {
+        let w = s * s;
+        self.r0 * (1.0 + w * (self.c[0] + w * (self.c[1] + w * self.c[2])))
+    }
 }
 
 /// [`db_small`] by `powf` and `asin` (the test reference).
