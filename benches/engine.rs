@@ -1,5 +1,6 @@
 //! Criterion benches for the engine area: engine evaluations per second, one point and sweeps on
-//! a 1-thread and a 2-thread pool (target ≥ 1e5 evaluations/s on 2 threads, issue 4).
+//! a 1-thread and a 2-thread pool (target ≥ 1e5 evaluations/s on 2 threads, issue 4). Sweeps
+//! evaluate `Engine::point_for_table` (no wall-pressure quadrature check).
 //! Short runs: `cargo bench --bench engine -- --warm-up-time 1 --measurement-time 2`.
 
 use ahv::scramjet::{Engine, EngineConfig, EngineGeometry, SweepAxes, cases, sweep};
@@ -26,6 +27,10 @@ fn engine_benches(c: &mut Criterion) {
     let s = cases::chain_state();
     g.bench_function("rayleigh_prandtl_meyer", |b| {
         b.iter(|| engine.point(black_box(&s)).unwrap())
+    });
+    // Without the wall-pressure quadrature check (what sweeps use).
+    g.bench_function("rayleigh_prandtl_meyer_table", |b| {
+        b.iter(|| engine.point_for_table(black_box(&s)).unwrap())
     });
     let shapiro = Engine::new(
         EngineGeometry::default(),

@@ -270,7 +270,7 @@ fn sweep(a: SweepArgs) -> Result<()> {
                 .map(|k| {
                     let s = axes.state(k);
                     engine
-                        .point(&s)
+                        .point_for_table(&s)
                         .map(|p| SweepRow::from_point(s, &p))
                         .map_err(|e| input_error(e.to_string()))
                 })

@@ -284,7 +284,7 @@ impl Engine {
 
     /// Whether the engine runs at `state` (status `ok`).
     pub fn is_operable(&self, state: &FlightState) -> Result<Operability> {
-        let p = self.point(state)?;
+        let p = self.point_for_table(state)?;
         Ok(Operability {
             operable: p.status == EngineStatus::Ok,
             status: p.status,
@@ -293,7 +293,23 @@ impl Engine {
 
     /// Evaluates one flight state. `Err` only for bad input (non-finite values, φ < 0, an
     /// altitude outside US76); physics outcomes are statuses.
+    ///
+    /// Includes the independent check of the stream-thrust balance,
+    /// `internal_wall_force_integrated_n` (∫p dA by 32-point Gauss–Legendre quadrature of the
+    /// isentropic wall pressure, one area–Mach solve per node): about two thirds of the cost of
+    /// a point. Tables use [`point_for_table`](Self::point_for_table), which leaves it out.
     pub fn point(&self, st: &FlightState) -> Result<EnginePoint> {
+        self.evaluate(st, true)
+    }
+
+    /// [`point`](Self::point) without the wall-pressure quadrature check
+    /// (`internal_wall_force_integrated_n` is `None`); every other field is the same, bit for
+    /// bit. What sweeps and the operability test use.
+    pub fn point_for_table(&self, st: &FlightState) -> Result<EnginePoint> {
+        self.evaluate(st, false)
+    }
+
+    fn evaluate(&self, st: &FlightState, check_balance: bool) -> Result<EnginePoint> {
         let bad =
             |field: &str, v: f64, allowed: &str| Err(Error::Input(Problem::new(field, v, allowed)));
         if !(st.mach.is_finite() && st.mach > 0.0 && st.mach <= 50.0) {
@@ -522,17 +538,17 @@ impl Engine {
             g,
         );
         let ve = exit.velocity_m_s;
-        // ∫p dA over the internal nozzle: the isentropic stream thrust change, by quadrature of
-        // the wall pressure (64-point Gauss–Legendre in A, independent of the balance).
-        let wall_nozzle = nozzle_wall_force(m3, p3, a3, self.nozzle_area_ratio, g);
+        // ∫p dA over the internal nozzle (below): the isentropic stream thrust change, by
+        // quadrature of the wall pressure (32-point Gauss–Legendre in A, independent of the
+        // balance).
         let f1 = stations[2].stream_thrust_n.unwrap_or(0.0);
         let fe = exit.stream_thrust_n.unwrap_or(0.0);
         out.internal_wall_force_n = Some(fe - f1);
-        out.internal_wall_force_integrated_n = Some(
+        out.internal_wall_force_integrated_n = check_balance.then(|| {
             wall_combustor
-                + wall_nozzle
-                + isolator_wall_force(m1, p1, a1, cfg.diffuser_area_ratio, g),
-        );
+                + nozzle_wall_force(m3, p3, a3, self.nozzle_area_ratio, g)
+                + isolator_wall_force(m1, p1, a1, cfg.diffuser_area_ratio, g)
+        });
         stations.push(exit);
         // Afterbody (external nozzle).
         let tan_ab = geo.afterbody_angle_rad.tan();
