@@ -726,7 +726,6 @@ fn db_small_direct(s: f64, k: &MachConstants) -> f64 {
     5.0 * s * s + 5.0 * k.db_a * s.powf(2.0 + k.db_n) * ratio.powf(k.db_n)
 }
 
-
 /// The direct (untabulated) Cp of `method` at `delta_rad`, the reference the tables are tested
 /// against (slow: inverse trigonometry, shock solves, Taylor–Maccoll shooting).
 pub fn cp_direct(method: Method, delta_rad: f64, k: &MachConstants) -> PanelCp {
@@ -1230,10 +1229,16 @@ mod tests {
             for i in 0..=2000 {
                 let s = kk.s_db_clamp * 10f64.powf(-10.0 * i as f64 / 2000.0);
                 let (t, r) = (db_small(s, &kk), db_small_direct(s, &kk));
-                assert!((t - r).abs() <= 1e-10 * r.abs(), "DB M {m} s {s}: {t} vs {r}");
+                assert!(
+                    (t - r).abs() <= 1e-10 * r.abs(),
+                    "DB M {m} s {s}: {t} vs {r}"
+                );
                 let tn = s / (1.0 - s * s).sqrt();
                 let (t, r) = (cone.cp(tn), slender_cone_cp(m, tn, 1.4));
-                assert!((t - r).abs() <= 1e-10 * r.abs(), "cone M {m} s {s}: {t} vs {r}");
+                assert!(
+                    (t - r).abs() <= 1e-10 * r.abs(),
+                    "cone M {m} s {s}: {t} vs {r}"
+                );
             }
         }
     }

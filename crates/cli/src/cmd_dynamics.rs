@@ -6,7 +6,8 @@ use crate::util::{
     atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, thread_pool,
 };
 use ahv::dynamics::corridor::{
-    CONSTRAINTS, CorridorCell, CorridorOptions, boundaries, corridor, corridor_point,
+    CONSTRAINTS, CorridorCell, CorridorOptions, EngineOperability, boundaries, corridor_point_with,
+    corridor_with,
 };
 use ahv::dynamics::eom::{HeatingModel, Vehicle6Dof, VehicleOptions};
 use ahv::dynamics::linearize::linearize;
@@ -215,6 +216,13 @@ pub(crate) struct CorridorArgs {
     /// Points to check: `paper` (Table 6) or `V,H` (m/s, km); repeatable.
     #[arg(long, allow_hyphen_values = true)]
     check: Vec<String>,
+    /// Also require the scramjet to run at each trim (Eq. 48's V_min / V_max from the engine:
+    /// started, not choked, ignited, inside its range), with the engine of this vehicle file
+    /// (`[vehicle]` + `[engine]`), or `default` for the default vehicle. Use it for a model
+    /// fitted from that vehicle; without it Eq. 48 is the model's Mach range only (as for the
+    /// paper's published model). Adds the column `engine_operable`.
+    #[arg(long = "engine", value_name = "FILE.toml|default")]
+    engine: Option<String>,
     /// Maximum dynamic pressure [Pa] (Eq. 49).
     #[arg(long = "q-max-pa", default_value_t = 9e4)]
     q_max_pa: f64,
@@ -282,12 +290,31 @@ fn cell_csv(c: &CorridorCell) -> String {
     f.extend(c.holds.iter().map(|h| holds_cell(*h).to_string()));
     f.push(c.inside.to_string());
     f.push(c.violated().join(";"));
+    f.push(holds_cell(c.engine_operable).to_string());
     f.join(",")
+}
+
+/// The scramjet model as the corridor's engine-operability test.
+struct Scramjet(ahv::scramjet::Engine);
+
+impl EngineOperability for Scramjet {
+    fn operable(&self, mach: f64, alpha_rad: f64, altitude_m: f64, phi: f64) -> bool {
+        let s = ahv::scramjet::FlightState {
+            mach,
+            alpha_rad,
+            beta_rad: 0.0,
+            altitude_m,
+            phi,
+        };
+        // Bad input cannot occur at a trimmed state; if it did, the engine does not run.
+        self.0.is_operable(&s).is_ok_and(|o| o.operable)
+    }
 }
 
 /// CSV header of `ahv corridor`.
 const CORRIDOR_HEADER: &str = "speed_m_s,altitude_km,mach,status,alpha_deg,de_deg,phi,dynamic_pressure_pa,heating_w_m2,residual,\
-equilibrium,eq44_45_elevator,eq46_throttle,eq47_alpha,eq48_speed,eq49_dynamic_pressure,eq50_heating,inside,violated";
+equilibrium,eq44_45_elevator,eq46_throttle,eq47_alpha,eq48_speed,eq49_dynamic_pressure,eq50_heating,inside,violated,\
+engine_operable";
 
 pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
     let (model, veh) = load(&a.vehicle)?;
@@ -310,10 +337,17 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
         heating_max_w_m2: a.heating_max_w_m2,
         ..CorridorOptions::default()
     };
+    let engine = match a.engine.as_deref() {
+        None => None,
+        Some(e) => Some(Scramjet(crate::cmd_engine::load_engine_file(
+            (e != "default").then(|| std::path::Path::new(e)),
+        )?)),
+    };
+    let engine_dyn = engine.as_ref().map(|e| e as &dyn EngineOperability);
     let pool = thread_pool(a.threads)?;
     let pb = crate::util::progress_bar(speeds.len() as u64, "corridor");
     let cells = pool
-        .install(|| corridor(&veh, &model, &speeds, &alts, &opts))
+        .install(|| corridor_with(&veh, &model, &speeds, &alts, &opts, engine_dyn))
         .map_err(dyn_err)?;
     pb.finish_and_clear();
     let mut csv = String::from(CORRIDOR_HEADER);
@@ -325,7 +359,9 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
     atomic_write(&a.out, csv.as_bytes())?;
     let mut check_cells = Vec::new();
     for &(v, h) in &checks {
-        check_cells.push(corridor_point(&veh, &model, v, h * 1000.0, &opts).map_err(dyn_err)?);
+        check_cells.push(
+            corridor_point_with(&veh, &model, v, h * 1000.0, &opts, engine_dyn).map_err(dyn_err)?,
+        );
     }
     if let Some(p) = &a.plot {
         let bl = boundaries(&veh, &model, &cells, &speeds, &alts, &opts);

@@ -134,7 +134,12 @@ pub(crate) struct PlotArgs {
 /// The engine of the vehicle file (its `[vehicle]` geometry and `[engine]` section), or of the
 /// default vehicle.
 fn load_engine(cfg: &ConfigArg) -> Result<Engine> {
-    let config = match &cfg.config {
+    load_engine_file(cfg.config.as_deref())
+}
+
+/// The engine of a vehicle file, or of the default vehicle for `None`.
+pub(crate) fn load_engine_file(path: Option<&std::path::Path>) -> Result<Engine> {
+    let config = match path {
         None => ahv::config::Config::default(),
         Some(path) => {
             let text = std::fs::read_to_string(path)

@@ -379,6 +379,16 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
             &[],
         );
         args.extend(thr.iter().cloned());
+        if tag == "fitted" {
+            // The fitted model's V_min / V_max (Eq. 48) include its own scramjet's operability;
+            // the paper's model has only its Mach range.
+            args.push(s("--engine"));
+            args.push(
+                a.config
+                    .as_ref()
+                    .map_or_else(|| s("default"), |p| p.to_string_lossy().into_owned()),
+            );
+        }
         let corridor = r.json(&format!("corridor {tag}"), &args)?;
         let (v1, h1) = TABLE6[0];
         let linearization = r

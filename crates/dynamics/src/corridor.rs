@@ -3,6 +3,10 @@
 //! A point is inside iff the trim exists and: each elevon within its limits (Eqs. 44–45), δT
 //! within its limits (Eq. 46), α within its limits (Eq. 47), V_min ≤ V ≤ V_max with
 //! V = Ma·a(H) over the model's Mach range (Eq. 48), q ≤ q_max (Eq. 49), dQ ≤ dQ_max (Eq. 50).
+//! With an engine model ([`EngineOperability`], e.g. the scramjet of the vehicle the model was
+//! fitted from; `ahv corridor --engine`), Eq. 48's V_min / V_max are also the engine's: the
+//! `speed` constraint then holds only where the engine runs at the trimmed state (started, not
+//! choked, ignited, inside its model's range), and [`CorridorCell::engine_operable`] says so.
 //! The q and heating limits need no trim: they are altitude floors
 //! (ρ_q = 2 q_max/V², ρ_Q from the heating model, H by bisection on US76), drawn as lines.
 //!
@@ -39,6 +43,15 @@ impl Default for CorridorOptions {
     }
 }
 
+/// Whether the propulsion runs at a trimmed flight state: the engine-side V_min / V_max of
+/// Eq. 48. Implemented by the CLI for the scramjet model (`ahv_scramjet::Engine::is_operable`);
+/// the dynamics crate does not depend on the engine model.
+pub trait EngineOperability: Sync {
+    /// `true` when the engine runs at Mach `mach`, angle of attack `alpha_rad`, geometric
+    /// altitude `altitude_m` and equivalence ratio `phi` (wings level, no sideslip).
+    fn operable(&self, mach: f64, alpha_rad: f64, altitude_m: f64, phi: f64) -> bool;
+}
+
 /// Names of the constraints, in the order of [`CorridorCell::holds`].
 pub const CONSTRAINTS: [&str; 7] = [
     "equilibrium",
@@ -64,6 +77,9 @@ pub struct CorridorCell {
     pub holds: [Option<bool>; 7],
     /// Inside the corridor.
     pub inside: bool,
+    /// Whether the engine runs at the trim (`None` without an engine model or without a trim);
+    /// part of the `speed` constraint.
+    pub engine_operable: Option<bool>,
 }
 
 impl CorridorCell {
@@ -89,14 +105,30 @@ pub fn corridor_point<M: ForceModel + ?Sized>(
     altitude_m: f64,
     opts: &CorridorOptions,
 ) -> Result<CorridorCell> {
+    corridor_point_with(veh, model, speed_m_s, altitude_m, opts, None)
+}
+
+/// [`corridor_point`] with the engine's operability in Eq. 48 (see the module docs).
+///
+/// # Errors
+/// As [`trim`] (bad speed or altitude).
+pub fn corridor_point_with<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    speed_m_s: f64,
+    altitude_m: f64,
+    opts: &CorridorOptions,
+    engine: Option<&dyn EngineOperability>,
+) -> Result<CorridorCell> {
     let t = trim(veh, model, speed_m_s, altitude_m, &opts.trim)?;
-    Ok(classify(model, t, opts))
+    Ok(classify(model, t, opts, engine))
 }
 
 fn classify<M: ForceModel + ?Sized>(
     model: &M,
     t: TrimResult,
     opts: &CorridorOptions,
+    engine: Option<&dyn EngineOperability>,
 ) -> CorridorCell {
     let lim = &opts.trim.limits;
     let mach_range = model.validity().mach;
@@ -112,12 +144,16 @@ fn classify<M: ForceModel + ?Sized>(
         ),
         None => (None, None, None),
     };
+    let engine_operable = match (engine, t.root) {
+        (Some(e), Some(r)) => Some(e.operable(t.mach, r.alpha_rad, t.altitude_m, r.phi)),
+        _ => None,
+    };
     let holds = [
         Some(has_root),
         elev,
         thr,
         alpha,
-        Some(mach_range.contains(t.mach)),
+        Some(mach_range.contains(t.mach) && engine_operable != Some(false)),
         Some(t.dynamic_pressure_pa <= opts.q_max_pa),
         Some(t.heating_w_m2 <= opts.heating_max_w_m2),
     ];
@@ -128,6 +164,7 @@ fn classify<M: ForceModel + ?Sized>(
         trim: t,
         holds,
         inside,
+        engine_operable,
     }
 }
 
@@ -137,6 +174,7 @@ fn column<M: ForceModel + ?Sized>(
     v: f64,
     altitudes_m: &[f64],
     opts: &CorridorOptions,
+    engine: Option<&dyn EngineOperability>,
 ) -> Result<Vec<CorridorCell>> {
     let mut out = Vec::with_capacity(altitudes_m.len());
     let mut guess = None;
@@ -150,7 +188,7 @@ fn column<M: ForceModel + ?Sized>(
         };
         let t = trim(veh, model, v, h, &o.trim)?;
         guess = t.root.map(|r| (r.alpha_rad, r.de_rad, r.phi)).or(guess);
-        out.push(classify(model, t, opts));
+        out.push(classify(model, t, opts, engine));
     }
     Ok(out)
 }
@@ -166,18 +204,33 @@ pub fn corridor<M: ForceModel + ?Sized>(
     altitudes_m: &[f64],
     opts: &CorridorOptions,
 ) -> Result<Vec<CorridorCell>> {
+    corridor_with(veh, model, speeds_m_s, altitudes_m, opts, None)
+}
+
+/// [`corridor`] with the engine's operability in Eq. 48 (see the module docs).
+///
+/// # Errors
+/// As [`trim`] (bad speed or altitude).
+pub fn corridor_with<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    speeds_m_s: &[f64],
+    altitudes_m: &[f64],
+    opts: &CorridorOptions,
+    engine: Option<&dyn EngineOperability>,
+) -> Result<Vec<CorridorCell>> {
     #[cfg(feature = "rayon")]
     let cols: Vec<Result<Vec<CorridorCell>>> = {
         use rayon::prelude::*;
         speeds_m_s
             .par_iter()
-            .map(|&v| column(veh, model, v, altitudes_m, opts))
+            .map(|&v| column(veh, model, v, altitudes_m, opts, engine))
             .collect()
     };
     #[cfg(not(feature = "rayon"))]
     let cols: Vec<Result<Vec<CorridorCell>>> = speeds_m_s
         .iter()
-        .map(|&v| column(veh, model, v, altitudes_m, opts))
+        .map(|&v| column(veh, model, v, altitudes_m, opts, engine))
         .collect();
     let mut out = Vec::with_capacity(speeds_m_s.len() * altitudes_m.len());
     for c in cols {
@@ -223,6 +276,26 @@ pub fn boundaries<M: ForceModel + ?Sized>(
         }
         out.push(Boundary {
             name: name.to_string(),
+            points: pts,
+        });
+    }
+    // The engine's operability limits (where an engine model was given): a speed limit, so
+    // scanned along speed at each altitude; every change of state is a point.
+    if cells.iter().any(|c| c.engine_operable.is_some()) {
+        let mut pts = Vec::new();
+        for (k, &h) in altitudes_m.iter().enumerate() {
+            for iv in 1..speeds_m_s.len() {
+                let (a, b) = (
+                    cells[(iv - 1) * nh + k].engine_operable,
+                    cells[iv * nh + k].engine_operable,
+                );
+                if a.is_some() && b.is_some() && a != b {
+                    pts.push((0.5 * (speeds_m_s[iv - 1] + speeds_m_s[iv]), h));
+                }
+            }
+        }
+        out.push(Boundary {
+            name: "engine".into(),
             points: pts,
         });
     }
@@ -334,6 +407,44 @@ mod tests {
     }
 
     #[cfg(feature = "rayon")]
+    #[test]
+    fn engine_operability_enters_the_speed_constraint() {
+        // An engine that runs only below Mach 6: the trimmed cells above fail `speed` (and only
+        // where the engine says so); the boundary line lies between.
+        struct Toy;
+        impl EngineOperability for Toy {
+            fn operable(&self, mach: f64, _alpha_rad: f64, _altitude_m: f64, _phi: f64) -> bool {
+                mach < 6.0
+            }
+        }
+        let m = PaperEquations::default();
+        let v = veh(&m);
+        let speeds = [1700.0, 1750.0, 1800.0, 1850.0, 1900.0];
+        let alts = [24_000.0, 24_500.0];
+        let o = CorridorOptions::default();
+        let plain = corridor(&v, &m, &speeds, &alts, &o).unwrap();
+        let with = corridor_with(&v, &m, &speeds, &alts, &o, Some(&Toy)).unwrap();
+        let mut changed = 0;
+        for (a, b) in plain.iter().zip(&with) {
+            assert_eq!(a.trim, b.trim);
+            assert_eq!(a.engine_operable, None);
+            assert!(b.trim.root.is_some(), "every cell trims here");
+            let runs = b.trim.mach < 6.0;
+            assert_eq!(b.engine_operable, Some(runs));
+            assert_eq!(b.holds[4], Some(a.holds[4] == Some(true) && runs));
+            changed += usize::from(a.holds[4] != b.holds[4]);
+        }
+        assert!(changed > 0, "the toy engine should fail `speed` somewhere");
+        let lines = boundaries(&v, &m, &with, &speeds, &alts, &o);
+        let eng = lines.iter().find(|b| b.name == "engine").unwrap();
+        assert!(!eng.points.is_empty());
+        assert!(
+            boundaries(&v, &m, &plain, &speeds, &alts, &o)
+                .iter()
+                .all(|b| b.name != "engine")
+        );
+    }
+
     #[test]
     fn grid_order_and_determinism() {
         let m = PaperEquations::default();

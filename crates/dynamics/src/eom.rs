@@ -284,7 +284,15 @@ impl HeatingModel {
     /// Heating rate [W/m²] at density `rho` [kg/m³] and speed `v` [m/s].
     pub fn rate_w_m2(&self, rho: f64, v: f64) -> f64 {
         match *self {
-            Self::PowerLaw { k, n_rho, n_v } => k * rho.powf(n_rho) * v.powf(n_v),
+            Self::PowerLaw { k, n_rho, n_v } => {
+                // The default exponent 0.5 by `sqrt` (exact rounding, and cheaper than `powf`).
+                let r = if n_rho == 0.5 {
+                    rho.sqrt()
+                } else {
+                    rho.powf(n_rho)
+                };
+                k * r * v.powf(n_v)
+            }
             Self::SuttonGraves { k, nose_radius_m } => k * (rho / nose_radius_m).sqrt() * v * v * v,
         }
     }
@@ -419,7 +427,22 @@ fn r3(a: f64) -> Matrix3<f64> {
 
 /// Direction cosine matrix C_bn = R1(φ) R2(θ) R3(ψ) (passive rotations, NED → body FRD).
 pub fn body_from_ned(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Matrix3<f64> {
-    r1(phi_rad) * r2(theta_rad) * r3(psi_rad)
+    dcm(phi_rad.sin_cos(), theta_rad.sin_cos(), psi_rad.sin_cos())
+}
+
+/// R1(φ) R2(θ) R3(ψ) written out from the sines and cosines (sφ, cφ), (sθ, cθ), (sψ, cψ).
+fn dcm((sp, cp): (f64, f64), (st, ct): (f64, f64), (ss, cs): (f64, f64)) -> Matrix3<f64> {
+    Matrix3::new(
+        ct * cs,
+        ct * ss,
+        -st,
+        sp * st * cs - cp * ss,
+        sp * st * ss + cp * cs,
+        sp * ct,
+        cp * st * cs + sp * ss,
+        cp * st * ss - sp * cs,
+        cp * ct,
+    )
 }
 
 /// Aerodynamic angles (α, β) and the velocity roll σ.
@@ -433,26 +456,65 @@ pub struct AeroAngles {
     pub sigma_rad: f64,
 }
 
-/// α, β, σ from the state by the DCM and atan2 (not the quadrant-ambiguous Eqs. 30–32):
-/// v_b = C_bn v_n with v_n = V(cosμ cosχ, cosμ sinχ, −sinμ); α = atan2(w, u), β = asin(v/V);
-/// `C_wn = R3(β) R2(−α) C_bn`, `σ = atan2(C_wn[1][2], C_wn[2][2])`.
-pub fn aero_angles(x: &State) -> AeroAngles {
-    let c = body_from_ned(x.phi_rad, x.theta_rad, x.psi_rad);
+/// The attitude and path trigonometry of a state, computed once per evaluation (six `sin_cos`,
+/// two `atan2`, one `asin`): the DCM, the aerodynamic angles and their sines and cosines, the
+/// latter from the DCM's own components rather than from the angles again.
+struct Kinematics {
+    c_bn: Matrix3<f64>,
+    angles: AeroAngles,
+    /// (sin, cos) of α, β, σ, μ, χ, φ, θ.
+    sc_alpha: (f64, f64),
+    sc_beta: (f64, f64),
+    sc_sigma: (f64, f64),
+    sc_mu: (f64, f64),
+    sc_chi: (f64, f64),
+    sc_phi: (f64, f64),
+    sc_theta: (f64, f64),
+}
+
+/// (y/h, x/h) with h = √(x² + y²): the sine and cosine of atan2(y, x); (0, 1) at the origin.
+fn unit(y: f64, x: f64) -> (f64, f64) {
+    let h = x.hypot(y);
+    if h > 0.0 { (y / h, x / h) } else { (0.0, 1.0) }
+}
+
+fn kinematics(x: &State) -> Kinematics {
+    let sc_phi = x.phi_rad.sin_cos();
+    let sc_theta = x.theta_rad.sin_cos();
+    let c = dcm(sc_phi, sc_theta, x.psi_rad.sin_cos());
     let (smu, cmu) = x.mu_rad.sin_cos();
     let (schi, cchi) = x.chi_rad.sin_cos();
     let vn = nalgebra::Vector3::new(cmu * cchi, cmu * schi, -smu);
     let vb = c * vn;
     let alpha = vb[2].atan2(vb[0]);
-    let beta = vb[1].clamp(-1.0, 1.0).asin();
-    let (sa, ca) = alpha.sin_cos();
-    let (sb, cb) = beta.sin_cos();
+    let sb = vb[1].clamp(-1.0, 1.0);
+    let beta = sb.asin();
+    let (sa, ca) = unit(vb[2], vb[0]);
+    let cb = (1.0 - sb * sb).max(0.0).sqrt();
     let w12 = -sb * ca * c[(0, 2)] + cb * c[(1, 2)] - sb * sa * c[(2, 2)];
     let w22 = -sa * c[(0, 2)] + ca * c[(2, 2)];
-    AeroAngles {
-        alpha_rad: alpha,
-        beta_rad: beta,
-        sigma_rad: w12.atan2(w22),
+    Kinematics {
+        c_bn: c,
+        angles: AeroAngles {
+            alpha_rad: alpha,
+            beta_rad: beta,
+            sigma_rad: w12.atan2(w22),
+        },
+        sc_alpha: (sa, ca),
+        sc_beta: (sb, cb),
+        sc_sigma: unit(w12, w22),
+        sc_mu: (smu, cmu),
+        sc_chi: (schi, cchi),
+        sc_phi,
+        sc_theta,
     }
+}
+
+/// α, β, σ from the state by the DCM and atan2 (not the quadrant-ambiguous Eqs. 30–32):
+/// v_b = C_bn v_n with v_n = V(cosμ cosχ, cosμ sinχ, −sinμ); α = atan2(w, u), β = asin(v/V);
+/// `C_wn = R3(β) R2(−α) C_bn`, `σ = atan2(C_wn[1][2], C_wn[2][2])`.
+pub fn aero_angles(x: &State) -> AeroAngles {
+    kinematics(x).angles
 }
 
 /// Euler angles (φ, θ, ψ) of the body whose aerodynamic angles are (α, β, σ) when the velocity
@@ -523,9 +585,22 @@ pub fn evaluate<M: ForceModel + ?Sized>(
     x: &State,
     u: &Controls,
 ) -> Result<Evaluation> {
+    evaluate_with(veh, model, x, u, true)
+}
+
+/// [`evaluate`]; `heating` false leaves `heating_w_m2` at 0 (it enters no derivative, and its
+/// power law costs two `powf`), for [`derivatives`].
+fn evaluate_with<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    x: &State,
+    u: &Controls,
+    heating: bool,
+) -> Result<Evaluation> {
     let atm = us76(x.altitude_m())?;
     let v = x.v_m_s;
-    let angles = aero_angles(x);
+    let kin = kinematics(x);
+    let angles = kin.angles;
     let mach = v / atm.speed_of_sound_m_s;
     let qbar = 0.5 * atm.density_kg_m3 * v * v;
     let co = model.coefficients(&force_inputs(x, u, &angles, mach));
@@ -539,12 +614,13 @@ pub fn evaluate<M: ForceModel + ?Sized>(
     let yaw_m = qs * veh.b_m * co.c_yaw;
     let m = veh.mass_kg;
     let r = x.radius_m;
-    let (sa, ca) = angles.alpha_rad.sin_cos();
-    let (sb, cb) = angles.beta_rad.sin_cos();
-    let (ss, cs) = angles.sigma_rad.sin_cos();
-    let (smu, cmu) = x.mu_rad.sin_cos();
-    let (schi, cchi) = x.chi_rad.sin_cos();
-    let tlat = x.latitude_rad.tan();
+    let (sa, ca) = kin.sc_alpha;
+    let (sb, cb) = kin.sc_beta;
+    let (ss, cs) = kin.sc_sigma;
+    let (smu, cmu) = kin.sc_mu;
+    let (schi, cchi) = kin.sc_chi;
+    let (slat, clat) = x.latitude_rad.sin_cos();
+    let tlat = slat / clat;
     // (18)–(23)
     let vdot = (thrust * ca * cb - drag) / m - G_M_M3_S2 * smu / (r * r);
     let mudot = (thrust * (ca * sb * ss + sa * cs) + lift * cs - side * ss) / (m * v)
@@ -552,7 +628,7 @@ pub fn evaluate<M: ForceModel + ?Sized>(
     let chidot = (thrust * (sa * ss - ca * sb * cs) + lift * ss + side * cs) / (m * v * cmu)
         + v * cmu * tlat * schi / r;
     let rdot = v * smu;
-    let londot = v * cmu * schi / (r * x.latitude_rad.cos());
+    let londot = v * cmu * schi / (r * clat);
     let latdot = v * cmu * cchi / r;
     // (24)–(26)
     let c = &veh.inertia.c;
@@ -567,13 +643,13 @@ pub fn evaluate<M: ForceModel + ?Sized>(
             -v * cmu * cchi / r,
             -v * cmu * schi * tlat / r,
         );
-        let w_b = body_from_ned(x.phi_rad, x.theta_rad, x.psi_rad) * w_n;
+        let w_b = kin.c_bn * w_n;
         (p - w_b[0], q - w_b[1], rr - w_b[2])
     } else {
         (p, q, rr)
     };
-    let (sphi, cphi) = x.phi_rad.sin_cos();
-    let (sth, cth) = x.theta_rad.sin_cos();
+    let (sphi, cphi) = kin.sc_phi;
+    let (sth, cth) = kin.sc_theta;
     let phidot = pk + (rk * cphi + qk * sphi) * sth / cth;
     let thetadot = qk * cphi - rk * sphi;
     let psidot = (rk * cphi + qk * sphi) / cth;
@@ -596,7 +672,11 @@ pub fn evaluate<M: ForceModel + ?Sized>(
         atmosphere: atm,
         mach,
         dynamic_pressure_pa: qbar,
-        heating_w_m2: veh.heating.rate_w_m2(atm.density_kg_m3, v),
+        heating_w_m2: if heating {
+            veh.heating.rate_w_m2(atm.density_kg_m3, v)
+        } else {
+            0.0
+        },
         lift_n: lift,
         drag_n: drag,
         side_n: side,
@@ -615,7 +695,7 @@ pub fn derivatives<M: ForceModel + ?Sized>(
     x: &State,
     u: &Controls,
 ) -> Result<State> {
-    evaluate(veh, model, x, u).map(|e| e.xdot)
+    evaluate_with(veh, model, x, u, false).map(|e| e.xdot)
 }
 
 #[cfg(test)]
@@ -624,6 +704,15 @@ mod tests {
     use crate::cases::PaperEquations;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
+
+    #[test]
+    fn written_out_dcm_equals_the_rotation_product() {
+        for (phi, theta, psi) in [(0.3, -0.2, 2.5), (-1.2, 1.4, -3.0), (0.0, 0.0, 0.0)] {
+            let a = body_from_ned(phi, theta, psi);
+            let b = r1(phi) * r2(theta) * r3(psi);
+            assert!((a - b).abs().max() < 1e-15, "{a} vs {b}");
+        }
+    }
 
     #[test]
     fn inertia_constants_match_table() {

@@ -34,8 +34,8 @@ use crate::isentropic::psi;
 use crate::oblique_shock::{ShockStatus, mach_angle, oblique_shock, oblique_shock_from_beta};
 use crate::solve::illinois;
 use crate::table::{LnTable, UniformCubic};
-use std::sync::LazyLock;
 use std::f64::consts::FRAC_PI_2;
+use std::sync::LazyLock;
 
 /// The conical flow over a sharp cone.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -152,7 +152,7 @@ impl PowTable {
     /// x^p; `powf` outside [2^−64, 1] (and for NaN).
     #[inline]
     pub fn eval(&self, x: f64) -> f64 {
-        if !(x >= POW_MIN_X && x <= 1.0) {
+        if !(POW_MIN_X..=1.0).contains(&x) {
             return x.powf(self.p);
         }
         let (e, m) = split_exponent(x);

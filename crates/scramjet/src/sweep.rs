@@ -118,7 +118,9 @@ impl SweepRow {
 
 fn row(engine: &Engine, axes: &SweepAxes, k: usize) -> Result<SweepRow> {
     let s = axes.state(k);
-    engine.point_for_table(&s).map(|p| SweepRow::from_point(s, &p))
+    engine
+        .point_for_table(&s)
+        .map(|p| SweepRow::from_point(s, &p))
 }
 
 /// Evaluates every grid point on the current rayon pool (the caller picks it with
