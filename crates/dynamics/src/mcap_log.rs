@@ -76,6 +76,56 @@ pub const STATE_KEYS: [(&str, &str); 30] = [
     ("fuel_used_kg", "fuel used since start [kg]"),
 ];
 
+/// The values of an `ahv.State` message for a sample, in [`STATE_KEYS`] order (angles in
+/// degrees, everything else SI): the one place that maps a [`Sample`] to the state fields.
+pub fn state_values(s: &Sample) -> [f64; 30] {
+    let e = &s.eval;
+    let deg = f64::to_degrees;
+    let mut v = [0.0; 30];
+    v[..14].copy_from_slice(&kinematic_values(s.t_s, &s.state));
+    v[14..].copy_from_slice(&[
+        deg(s.controls.de1_rad),
+        deg(s.controls.de2_rad),
+        deg(s.controls.dr_rad),
+        s.controls.phi,
+        deg(e.angles.alpha_rad),
+        deg(e.angles.beta_rad),
+        deg(e.angles.sigma_rad),
+        e.mach,
+        e.dynamic_pressure_pa,
+        e.heating_w_m2,
+        e.thrust_n,
+        e.lift_n,
+        e.drag_n,
+        e.side_n,
+        e.fuel_flow_kg_s,
+        s.fuel_used_kg,
+    ]);
+    v
+}
+
+/// The first fourteen values of [`state_values`] (`t_s` to `yaw_deg` of [`STATE_KEYS`]): time
+/// and the twelve states, which need no controls or force evaluation (what a controller sees).
+pub fn kinematic_values(t_s: f64, x: &State) -> [f64; 14] {
+    let deg = f64::to_degrees;
+    [
+        t_s,
+        x.v_m_s,
+        deg(x.mu_rad),
+        deg(x.chi_rad),
+        x.radius_m,
+        x.altitude_m(),
+        deg(x.longitude_rad),
+        deg(x.latitude_rad),
+        deg(x.p_rad_s),
+        deg(x.q_rad_s),
+        deg(x.r_rad_s),
+        deg(x.phi_rad),
+        deg(x.theta_rad),
+        deg(x.psi_rad),
+    ]
+}
+
 fn frame_transform_schema() -> serde_json::Value {
     let vec3 = json!({"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}}});
     let quat = json!({"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}, "w": {"type": "number"}}});
@@ -169,43 +219,10 @@ impl<W: Write + Seek> McapLog<W> {
     pub fn write(&mut self, s: &Sample) -> Result<()> {
         let (ns, ts) = stamp(s.t_s);
         let x = &s.state;
-        let e = &s.eval;
         let deg = f64::to_degrees;
-        let vals = [
-            s.t_s,
-            x.v_m_s,
-            deg(x.mu_rad),
-            deg(x.chi_rad),
-            x.radius_m,
-            x.altitude_m(),
-            deg(x.longitude_rad),
-            deg(x.latitude_rad),
-            deg(x.p_rad_s),
-            deg(x.q_rad_s),
-            deg(x.r_rad_s),
-            deg(x.phi_rad),
-            deg(x.theta_rad),
-            deg(x.psi_rad),
-            deg(s.controls.de1_rad),
-            deg(s.controls.de2_rad),
-            deg(s.controls.dr_rad),
-            s.controls.phi,
-            deg(e.angles.alpha_rad),
-            deg(e.angles.beta_rad),
-            deg(e.angles.sigma_rad),
-            e.mach,
-            e.dynamic_pressure_pa,
-            e.heating_w_m2,
-            e.thrust_n,
-            e.lift_n,
-            e.drag_n,
-            e.side_n,
-            e.fuel_flow_kg_s,
-            s.fuel_used_kg,
-        ];
         let mut m = serde_json::Map::new();
         m.insert("timestamp".into(), ts.clone());
-        for ((k, _), v) in STATE_KEYS.iter().zip(vals) {
+        for ((k, _), v) in STATE_KEYS.iter().zip(state_values(s)) {
             m.insert(k.to_string(), json!(v));
         }
         let state_msg = serde_json::Value::Object(m);
@@ -268,12 +285,18 @@ mod tests {
     }
 
     fn run(duration_s: f64) -> (Vec<u8>, crate::simulate::SimResult) {
+        let (bytes, r, _) = run_with_samples(duration_s);
+        (bytes, r)
+    }
+
+    fn run_with_samples(duration_s: f64) -> (Vec<u8>, crate::simulate::SimResult, Vec<Sample>) {
         let m = PaperEquations::default();
         let veh = Vehicle6Dof::from_model(&m, &VehicleOptions::default()).unwrap();
         let t = trim(&veh, &m, 1788.2, 24_400.0, &TrimOptions::default()).unwrap();
         let x0 = t.state.unwrap();
         let meta = BTreeMap::from([("speed_m_s".to_string(), "1788.2".to_string())]);
         let mut log = McapLog::new(Cursor::new(Vec::new()), &x0, &meta).unwrap();
+        let mut samples = Vec::new();
         let opts = SimOptions {
             duration_s,
             ..SimOptions::default()
@@ -284,10 +307,38 @@ mod tests {
             &x0,
             &mut OpenLoop(t.controls.unwrap()),
             &opts,
-            &mut |s| log.write(s),
+            &mut |s| {
+                samples.push(*s);
+                log.write(s)
+            },
         )
         .unwrap();
-        (log.finish().unwrap().into_inner(), r)
+        (log.finish().unwrap().into_inner(), r, samples)
+    }
+
+    #[test]
+    fn state_messages_are_state_values() {
+        // The writer's `/ahv/state` fields are `state_values` in `STATE_KEYS` order, bit for bit
+        // (serde_json writes shortest round-trip floats); the first fourteen are
+        // `kinematic_values`, ending at `yaw_deg`.
+        assert_eq!(STATE_KEYS[13].0, "yaw_deg");
+        let (bytes, _, samples) = run_with_samples(0.2);
+        let mut n = 0;
+        for msg in mcap::MessageStream::new(&bytes).unwrap() {
+            let msg = msg.unwrap();
+            if msg.channel.topic != TOPIC_STATE {
+                continue;
+            }
+            let v: serde_json::Value = serde_json::from_slice(&msg.data).unwrap();
+            let s = &samples[n];
+            let want = state_values(s);
+            assert_eq!(want[..14], kinematic_values(s.t_s, &s.state));
+            for ((k, _), w) in STATE_KEYS.iter().zip(want) {
+                assert_eq!(v[k].as_f64().unwrap().to_bits(), w.to_bits(), "{k}");
+            }
+            n += 1;
+        }
+        assert_eq!(n, samples.len());
     }
 
     #[test]
