@@ -1,19 +1,22 @@
 //! Python bindings of the dynamics area: `atmosphere`, `trim`, `corridor`, `linearize`,
-//! `simulate`. Results are dicts with the CLI's JSON keys. `model` is the path of an
-//! `ahv-model/1` file (or its JSON text). The GIL is released during the work, except that a
+//! `simulate`. Results are dicts with the CLI's JSON keys. `model` is an `ahv.Model` (from
+//! `ahv.fit`, `Model.paper` or `Model.load`), the path of an `ahv-model/1` file (`str` or
+//! `os.PathLike`) or the file's JSON text. The GIL is released during the work, except that a
 //! Python `controller(t_s, state) -> controls` takes it for each call.
 
 use crate::errors::{AhvError, InputError};
+use crate::fit::PyModel;
 use ahv::dynamics::corridor::{CorridorOptions, corridor as corridor_grid, corridor_point};
 use ahv::dynamics::eom::{Controls, State, Vehicle6Dof, VehicleOptions};
 use ahv::dynamics::linearize::linearize as lin;
 use ahv::dynamics::lqr::{LqrController, LqrWeights};
-use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS};
+use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS, kinematic_values, state_values};
 use ahv::dynamics::simulate::{Sample, SimOptions, simulate as sim};
 use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
 use ahv::fit::Model;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList, PyString};
+use std::path::PathBuf;
 use std::sync::Mutex;
 
 /// Maps a dynamics error to the Python exception hierarchy.
@@ -27,17 +30,42 @@ pub(crate) fn dynamics_error(e: ahv::dynamics::Error) -> PyErr {
     }
 }
 
+/// The `model` argument: an `ahv.Model`, a `str` (JSON text when it starts with `{`, else a
+/// path) or an `os.PathLike` path. Anything else is an `InputError` naming the argument.
+fn model_of(model: &Bound<'_, PyAny>) -> PyResult<Model> {
+    if let Ok(m) = model.cast::<PyModel>() {
+        return Ok(m.get().model().clone());
+    }
+    let path: PathBuf = if let Ok(text) = model.cast::<PyString>() {
+        let text = text.to_cow()?;
+        if text.trim_start().starts_with('{') {
+            return Model::from_json_str(&text)
+                .map_err(|e| InputError::new_err(format!("model (JSON text): {e}")));
+        }
+        PathBuf::from(text.as_ref())
+    } else if model.hasattr("__fspath__")? {
+        model.extract().map_err(|_| {
+            InputError::new_err("model: os.fspath() of the path-like object is not a str path")
+        })?
+    } else {
+        let ty = model
+            .get_type()
+            .name()
+            .map_or_else(|_| "?".to_string(), |n| n.to_string());
+        return Err(InputError::new_err(format!(
+            "model: expected an ahv.Model, a path (str or os.PathLike) of an ahv-model/1 file \
+             or its JSON text, got {ty}"
+        )));
+    };
+    Model::load(&path).map_err(|e| InputError::new_err(format!("model {}: {e}", path.display())))
+}
+
 fn load(
-    model: &str,
+    model: &Bound<'_, PyAny>,
     ixz_kg_m2: Option<f64>,
     allow_nonphysical_inertia: bool,
 ) -> PyResult<(Model, Vehicle6Dof)> {
-    let m = if model.trim_start().starts_with('{') {
-        Model::from_json_str(model)
-    } else {
-        Model::load(model)
-    }
-    .map_err(|e| InputError::new_err(format!("model {model:?}: {e}")))?;
+    let m = model_of(model)?;
     let opts = VehicleOptions {
         ixz_override_kg_m2: ixz_kg_m2,
         allow_nonphysical_inertia,
@@ -76,12 +104,14 @@ fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
     )
 }
 
-/// Level, wings-level trim (as `ahv trim --json`).
+/// Level, wings-level trim (as `ahv trim --json`) of `model`: an `ahv.Model`, the path of an
+/// `ahv-model/1` file (`str` or `os.PathLike`) or its JSON text. Undefined values (no
+/// equilibrium) are `None`.
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
 fn trim(
     py: Python<'_>,
-    model: &str,
+    model: &Bound<'_, PyAny>,
     speed_m_s: f64,
     altitude_km: f64,
     ixz_kg_m2: Option<f64>,
@@ -102,12 +132,14 @@ fn trim(
     to_py(py, &trim_value(&t))
 }
 
-/// Flight corridor on a grid: a list of rows (speed outermost) and `checks` for `check` points.
+/// Flight corridor of `model` (as for `trim`) on a grid: a list of rows (speed outermost; the
+/// trim keys, `None` where a point has no trim, plus `inside` and `violated`) and `checks` for
+/// the `check` points `(speed_m_s, altitude_km)`.
 #[pyfunction]
 #[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new()))]
 fn corridor(
     py: Python<'_>,
-    model: &str,
+    model: &Bound<'_, PyAny>,
     speeds_m_s: Vec<f64>,
     altitudes_km: Vec<f64>,
     check: Vec<(f64, f64)>,
@@ -141,12 +173,13 @@ fn corridor(
     )
 }
 
-/// Linearization about the level trim (as `ahv linearize --json`).
+/// Linearization of `model` (as for `trim`) about the level trim (as `ahv linearize --json`);
+/// `AhvError` when the point has no trim.
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
 fn linearize(
     py: Python<'_>,
-    model: &str,
+    model: &Bound<'_, PyAny>,
     speed_m_s: f64,
     altitude_km: f64,
     ixz_kg_m2: Option<f64>,
@@ -183,39 +216,28 @@ fn linearize(
     )
 }
 
+/// The state a Python controller sees: the first fourteen `STATE_KEYS` (`t_s` to `yaw_deg`).
 fn state_dict<'py>(py: Python<'py>, t: f64, x: &State) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let deg = f64::to_degrees;
-    for (k, v) in [
-        ("t_s", t),
-        ("speed_m_s", x.v_m_s),
-        ("flight_path_deg", deg(x.mu_rad)),
-        ("heading_deg", deg(x.chi_rad)),
-        ("altitude_m", x.altitude_m()),
-        ("longitude_deg", deg(x.longitude_rad)),
-        ("latitude_deg", deg(x.latitude_rad)),
-        ("p_deg_s", deg(x.p_rad_s)),
-        ("q_deg_s", deg(x.q_rad_s)),
-        ("r_deg_s", deg(x.r_rad_s)),
-        ("roll_deg", deg(x.phi_rad)),
-        ("pitch_deg", deg(x.theta_rad)),
-        ("yaw_deg", deg(x.psi_rad)),
-    ] {
-        d.set_item(k, v)?;
+    for ((k, _), v) in STATE_KEYS.iter().zip(kinematic_values(t, x)) {
+        d.set_item(*k, v)?;
     }
     Ok(d)
 }
 
-/// Simulation from trim; returns a summary dict and the samples (`STATE_KEYS` of `ahv.State`).
-/// `controller(t_s, state) -> {"de1_deg", "de2_deg", "dr_deg", "phi"}` (missing keys keep the
-/// trim value), or `None` for the built-in LQR. With `mcap_path` the MCAP log is written
+/// Simulation from the level trim of `model` (an `ahv.Model`, a model file path or its JSON
+/// text); returns a summary dict (as `ahv simulate --json`) with `samples`, one dict per logged
+/// sample with the `STATE_KEYS` of `ahv.State` (the MCAP `/ahv/state` fields).
+/// `controller(t_s, state) -> {"de1_deg", "de2_deg", "dr_deg", "phi"}` (`state`: `t_s` to
+/// `yaw_deg` of those keys; missing output keys keep the trim value, non-finite ones raise
+/// `InputError`), or `None` for the built-in LQR. With `mcap_path` the MCAP log is written
 /// atomically (temporary file and rename).
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0))]
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,
-    model: &str,
+    model: &Bound<'_, PyAny>,
     speed_m_s: f64,
     altitude_km: f64,
     duration_s: f64,
@@ -255,7 +277,7 @@ fn simulate(
     let res = py
         .detach(|| -> ahv::dynamics::Result<_> {
             let mut sink = |s: &Sample| -> ahv::dynamics::Result<()> {
-                rows.push(sample_row(s));
+                rows.push(state_values(s));
                 if mcap_path.is_some() {
                     log.write(s)?;
                 }
@@ -276,14 +298,25 @@ fn simulate(
                                     .bind(py)
                                     .cast::<PyDict>()
                                     .map_err(|_| {
-                                        InputError::new_err("controller must return a dict")
+                                        InputError::new_err("controller must return a dict of controls")
                                     })?
                                     .clone();
                                 let get = |k: &str, dflt: f64| -> PyResult<f64> {
-                                    Ok(match d.get_item(k)? {
-                                        Some(v) => v.extract::<f64>()?,
+                                    let v = match d.get_item(k)? {
+                                        Some(v) => v.extract::<f64>().map_err(|_| {
+                                            InputError::new_err(format!(
+                                                "controller output {k:?}: expected a number"
+                                            ))
+                                        })?,
                                         None => dflt,
-                                    })
+                                    };
+                                    if v.is_finite() {
+                                        Ok(v)
+                                    } else {
+                                        Err(InputError::new_err(format!(
+                                            "controller output {k:?} = {v}: expected a finite number"
+                                        )))
+                                    }
                                 };
                                 Ok(Controls {
                                     de1_rad: get("de1_deg", u0.de1_rad.to_degrees())?.to_radians(),
@@ -298,6 +331,9 @@ fn simulate(
                                     if let Ok(mut g) = py_err.lock() {
                                         g.get_or_insert(e);
                                     }
+                                    // Internal stop signal: NaN controls end the run at the
+                                    // next step and the Python error is raised (no sample of
+                                    // this run is returned).
                                     Controls {
                                         de1_rad: f64::NAN,
                                         de2_rad: f64::NAN,
@@ -321,62 +357,23 @@ fn simulate(
         atomic_write(p, &bytes)
             .map_err(|e| AhvError::new_err(format!("writing {}: {e}", p.display())))?;
     }
-    let samples: Vec<serde_json::Value> = rows
-        .iter()
-        .map(|r| {
-            serde_json::Value::Object(
-                STATE_KEYS
-                    .iter()
-                    .zip(r.iter())
-                    .map(|((k, _), v)| (k.to_string(), serde_json::json!(v)))
-                    .collect(),
-            )
-        })
-        .collect();
-    to_py(
+    let out = to_py(
         py,
         &serde_json::json!({"status": res.status.as_str(), "t_end_s": res.t_end_s, "steps": res.steps,
         "max_altitude_deviation_m": res.max_altitude_deviation_m, "max_speed_deviation_m_s": res.max_speed_deviation_m_s,
-        "fuel_used_kg": res.fuel_used_kg, "detail": res.detail, "trim": trim_value(&t), "samples": samples}),
-    )
-}
-
-fn sample_row(s: &Sample) -> [f64; 30] {
-    let x = &s.state;
-    let e = &s.eval;
-    let d = f64::to_degrees;
-    [
-        s.t_s,
-        x.v_m_s,
-        d(x.mu_rad),
-        d(x.chi_rad),
-        x.radius_m,
-        x.altitude_m(),
-        d(x.longitude_rad),
-        d(x.latitude_rad),
-        d(x.p_rad_s),
-        d(x.q_rad_s),
-        d(x.r_rad_s),
-        d(x.phi_rad),
-        d(x.theta_rad),
-        d(x.psi_rad),
-        d(s.controls.de1_rad),
-        d(s.controls.de2_rad),
-        d(s.controls.dr_rad),
-        s.controls.phi,
-        d(e.angles.alpha_rad),
-        d(e.angles.beta_rad),
-        d(e.angles.sigma_rad),
-        e.mach,
-        e.dynamic_pressure_pa,
-        e.heating_w_m2,
-        e.thrust_n,
-        e.lift_n,
-        e.drag_n,
-        e.side_n,
-        e.fuel_flow_kg_s,
-        s.fuel_used_kg,
-    ]
+        "fuel_used_kg": res.fuel_used_kg, "detail": res.detail, "trim": trim_value(&t)}),
+    )?;
+    // One dict per sample, keys in `STATE_KEYS` order (the MCAP `/ahv/state` fields).
+    let samples = PyList::empty(py);
+    for r in &rows {
+        let d = PyDict::new(py);
+        for ((k, _), v) in STATE_KEYS.iter().zip(r) {
+            d.set_item(*k, *v)?;
+        }
+        samples.append(d)?;
+    }
+    out.bind(py).set_item("samples", samples)?;
+    Ok(out)
 }
 
 fn atomic_write(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {

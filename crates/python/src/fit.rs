@@ -146,6 +146,13 @@ pub(crate) struct PyModel {
     inner: Model,
 }
 
+impl PyModel {
+    /// The Rust model (for the dynamics functions, which take an `ahv.Model` as their `model`).
+    pub(crate) fn model(&self) -> &Model {
+        &self.inner
+    }
+}
+
 #[pymethods]
 impl PyModel {
     /// The paper's published model; keyword arguments are reading switches

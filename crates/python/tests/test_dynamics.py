@@ -3,6 +3,7 @@ reference values, MCAP read back with the `mcap` package, a Python controller in
 
 import json
 import math
+import pathlib
 
 import pytest
 
@@ -45,6 +46,45 @@ def test_trim_point_1_equals_cli_and_reference(model):
     for k in ["alpha_deg", "de_deg", "phi", "mach", "dynamic_pressure_pa", "heating_w_m2"]:
         assert t[k] == cli[k], k
     assert ahv.trim(model, speed_m_s=1963.8, altitude_km=30.5)["status"] == "no_equilibrium"
+
+
+def test_model_object_equals_its_file(model, tmp_path):
+    # `model` may be an ahv.Model, a str path, an os.PathLike path or the JSON text: one model,
+    # the same trim bit for bit (json.dumps writes shortest round-trip floats, sign of zero too).
+    m = ahv.Model.paper()
+    saved = tmp_path / "paper.json"
+    m.save(saved)
+    args = dict(speed_m_s=1788.2, altitude_km=24.4)
+    want = json.dumps(ahv.trim(model, **args))  # the CLI's `ahv model paper` file
+    for arg in [m, str(saved), saved, pathlib.Path(model), m.to_json(), ahv.Model.load(model)]:
+        assert json.dumps(ahv.trim(arg, **args)) == want, type(arg)
+    assert json.dumps(ahv.linearize(m, **args)) == json.dumps(ahv.linearize(model, **args))
+    grid = dict(speeds_m_s=[1800.0], altitudes_km=[23.0, 27.0], check=[(1788.2, 24.4)])
+    assert ahv.corridor(m, **grid) == ahv.corridor(saved, **grid)
+    run = dict(args, duration_s=0.2)
+    assert json.dumps(ahv.simulate(m, **run)) == json.dumps(ahv.simulate(model, **run))
+
+
+@pytest.mark.parametrize("fn", ["trim", "linearize", "corridor", "simulate"])
+@pytest.mark.parametrize("bad", [42, None, b"paper.json", {"format": "ahv-model/1"}])
+def test_model_of_a_wrong_type_is_an_input_error(fn, bad):
+    kwargs = {
+        "trim": dict(speed_m_s=1788.2, altitude_km=24.4),
+        "linearize": dict(speed_m_s=1788.2, altitude_km=24.4),
+        "corridor": dict(speeds_m_s=[1800.0], altitudes_km=[24.0]),
+        "simulate": dict(speed_m_s=1788.2, altitude_km=24.4, duration_s=0.1),
+    }[fn]
+    with pytest.raises(ahv.InputError, match=r"^model: expected an ahv.Model") as e:
+        getattr(ahv, fn)(bad, **kwargs)
+    assert type(bad).__name__ in str(e.value)
+
+
+def test_model_file_errors_name_the_argument(tmp_path):
+    missing = tmp_path / "missing.json"
+    with pytest.raises(ahv.InputError, match="^model .*missing.json"):
+        ahv.trim(missing, speed_m_s=1788.2, altitude_km=24.4)
+    with pytest.raises(ahv.InputError, match=r"^model \(JSON text\)"):
+        ahv.trim("{not json", speed_m_s=1788.2, altitude_km=24.4)
 
 
 def test_linearize_short_period(model):
@@ -100,6 +140,34 @@ def test_python_controller_closed_loop(model):
     assert len(calls) == 10_001
     assert max(abs(s["alpha_deg"] - theta0) for s in r["samples"]) < 1.0
     # Open loop the same run diverges in a few seconds (short period +5.5 1/s).
+
+
+def test_simulate_samples_are_the_mcap_state(model, tmp_path):
+    reader_mod = pytest.importorskip("mcap.reader")
+    path = tmp_path / "flight.mcap"
+    r = ahv.simulate(ahv.Model.load(model), speed_m_s=1788.2, altitude_km=24.4, duration_s=0.5,
+                     mcap_path=path)
+    with open(path, "rb") as f:
+        msgs = [json.loads(m.data) for _s, _c, m in reader_mod.make_reader(f).iter_messages(topics=["/ahv/state"])]
+    assert len(msgs) == len(r["samples"]) == 26
+    for s, m in zip(r["samples"], msgs):
+        del m["timestamp"]
+        assert s == m
+
+
+def test_controller_sees_the_first_state_keys_and_must_return_finite_controls(model):
+    seen = []
+
+    def nan_elevon(t_s, state):
+        seen.append(list(state))
+        return {"de1_deg": math.nan}
+
+    with pytest.raises(ahv.InputError, match="de1_deg"):
+        ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.1, controller=nan_elevon)
+    run = ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.0)
+    assert seen[0] == list(run["samples"][0])[:14] and seen[0][-1] == "yaw_deg"
+    with pytest.raises(ahv.InputError, match="dict"):
+        ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.1, controller=lambda t, x: 1.0)
 
 
 def test_controller_errors_propagate(model):

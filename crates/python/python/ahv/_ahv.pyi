@@ -148,11 +148,13 @@ def constrained_lstsq(
 ) -> dict[str, Any]: ...
 
 # --- dynamics ---
+# `model`: an ahv.Model (ahv.fit, Model.paper, Model.load), the path of an ahv-model/1 file or
+# its JSON text (a str starting with "{"); anything else raises InputError.
 __all__ += ["atmosphere", "trim", "corridor", "linearize", "simulate"]
 
 def atmosphere(altitude_km: float) -> dict[str, float]: ...
 def trim(
-    model: str,
+    model: Model | str | PathLike[str],
     *,
     speed_m_s: float,
     altitude_km: float,
@@ -160,14 +162,14 @@ def trim(
     allow_nonphysical_inertia: bool = False,
 ) -> dict[str, Any]: ...
 def corridor(
-    model: str,
+    model: Model | str | PathLike[str],
     *,
     speeds_m_s: list[float],
     altitudes_km: list[float],
     check: list[tuple[float, float]] = ...,
 ) -> dict[str, Any]: ...
 def linearize(
-    model: str,
+    model: Model | str | PathLike[str],
     *,
     speed_m_s: float,
     altitude_km: float,
@@ -175,7 +177,7 @@ def linearize(
     allow_nonphysical_inertia: bool = False,
 ) -> dict[str, Any]: ...
 def simulate(
-    model: str,
+    model: Model | str | PathLike[str],
     *,
     speed_m_s: float,
     altitude_km: float,
