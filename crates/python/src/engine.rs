@@ -53,9 +53,27 @@ fn engine_point(
     Ok(json.call_method1("loads", (text,))?.unbind())
 }
 
+/// A column that can miss values: a `numpy.ma.MaskedArray` of float64, masked (mask `True`)
+/// where the value is `None`; the data under the mask is 0.0, never NaN.
+fn masked<'py>(
+    py: Python<'py>,
+    values: impl Iterator<Item = Option<f64>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (data, mask): (Vec<f64>, Vec<bool>) =
+        values.map(|v| (v.unwrap_or(0.0), v.is_none())).unzip();
+    let kwargs = PyDict::new(py);
+    kwargs.set_item("mask", mask.into_pyarray(py))?;
+    py.import("numpy.ma")?
+        .getattr("MaskedArray")?
+        .call((data.into_pyarray(py),), Some(&kwargs))
+}
+
 /// A tensor-grid sweep (rows nested mach, alpha, beta, altitude, phi; mach outermost) as a dict
-/// of numpy columns with the CSV names of `ahv engine sweep`. Values a status leaves undefined
-/// are NaN in the float columns (numpy's missing-value marker); `status` says why.
+/// of columns with the CSV header of `ahv engine sweep`, in its order. The inputs and
+/// `dynamic_pressure_pa` are numpy float64 arrays; every column a status can leave without a
+/// value (`c_thrust_c` ... `phi_choke`) is a `numpy.ma.MaskedArray`, masked where the CSV cell
+/// is empty (never NaN); `status` (a list of str) says why. The coefficients and thrusts are
+/// masked exactly on the rows whose status is not "ok"; `isp_s` also where phi = 0.
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg, altitude_km, phi))]
 fn engine_sweep<'py>(
@@ -80,45 +98,38 @@ fn engine_sweep<'py>(
         .map_err(scramjet_error)?;
     let d = PyDict::new(py);
     let n = rows.len();
+    // Inputs as given (degrees, km) from the row index; phi is innermost (rows exist only when
+    // every axis is non-empty).
     let (nb, nh, np) = (beta_deg.len(), altitude_km.len(), phi.len());
-    let idx = |k: usize| {
-        let i = k / np;
-        let ih = i % nh;
-        let i = i / nh;
-        (i % nb, (i / nb) % alpha_deg.len().max(1), ih)
+    let at = |axis: &[f64], stride: usize| -> Vec<f64> {
+        (0..n).map(|k| axis[(k / stride) % axis.len()]).collect()
     };
-    let col = |f: &dyn Fn(usize) -> f64| (0..n).map(f).collect::<Vec<f64>>();
-    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
-    d.set_item("mach", col(&|k| axes.state(k).mach).into_pyarray(py))?;
-    d.set_item("alpha_deg", col(&|k| alpha_deg[idx(k).1]).into_pyarray(py))?;
-    d.set_item("beta_deg", col(&|k| beta_deg[idx(k).0]).into_pyarray(py))?;
     d.set_item(
-        "altitude_km",
-        col(&|k| altitude_km[idx(k).2]).into_pyarray(py),
+        "mach",
+        at(&mach, alpha_deg.len() * nb * nh * np).into_pyarray(py),
     )?;
-    d.set_item("phi", col(&|k| axes.state(k).phi).into_pyarray(py))?;
-    d.set_item(
-        "c_thrust_c",
-        col(&|k| nan(rows[k].c_thrust_c)).into_pyarray(py),
-    )?;
-    d.set_item(
-        "c_thrust_n",
-        col(&|k| nan(rows[k].c_thrust_n)).into_pyarray(py),
-    )?;
-    d.set_item("c_lift_e", col(&|k| nan(rows[k].c_lift_e)).into_pyarray(py))?;
-    d.set_item("c_drag_e", col(&|k| nan(rows[k].c_drag_e)).into_pyarray(py))?;
-    d.set_item(
-        "c_pitch_e",
-        col(&|k| nan(rows[k].c_pitch_e)).into_pyarray(py),
-    )?;
-    d.set_item(
-        "fuel_flow_kg_s",
-        col(&|k| nan(rows[k].fuel_flow_kg_s)).into_pyarray(py),
-    )?;
-    d.set_item("thrust_n", col(&|k| nan(rows[k].thrust_n)).into_pyarray(py))?;
-    d.set_item("isp_s", col(&|k| nan(rows[k].isp_s)).into_pyarray(py))?;
+    d.set_item("alpha_deg", at(&alpha_deg, nb * nh * np).into_pyarray(py))?;
+    d.set_item("beta_deg", at(&beta_deg, nh * np).into_pyarray(py))?;
+    d.set_item("altitude_km", at(&altitude_km, np).into_pyarray(py))?;
+    d.set_item("phi", at(&phi, 1).into_pyarray(py))?;
+    type Field = fn(&ahv::scramjet::SweepRow) -> Option<f64>;
+    let col = |name: &str, f: Field| d.set_item(name, masked(py, rows.iter().map(f))?);
+    col("c_thrust_c", |r| r.c_thrust_c)?;
+    col("c_thrust_n", |r| r.c_thrust_n)?;
+    col("c_lift_e", |r| r.c_lift_e)?;
+    col("c_drag_e", |r| r.c_drag_e)?;
+    col("c_pitch_e", |r| r.c_pitch_e)?;
+    col("fuel_flow_kg_s", |r| r.fuel_flow_kg_s)?;
     let status: Vec<&str> = rows.iter().map(|r| r.status.as_str()).collect();
     d.set_item("status", status)?;
+    col("thrust_uninstalled_n", |r| r.thrust_uninstalled_n)?;
+    col("thrust_afterbody_n", |r| r.thrust_afterbody_n)?;
+    col("thrust_n", |r| r.thrust_n)?;
+    col("isp_s", |r| r.isp_s)?;
+    col("air_mass_flow_kg_s", |r| r.air_mass_flow_kg_s)?;
+    let q: Vec<f64> = rows.iter().map(|r| r.dynamic_pressure_pa).collect();
+    d.set_item("dynamic_pressure_pa", q.into_pyarray(py))?;
+    col("phi_choke", |r| r.phi_choke)?;
     Ok(d)
 }
 

@@ -46,8 +46,24 @@ fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py
     })
 }
 
-/// A numeric column from a numpy array or any sequence of numbers.
-fn column(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+/// A numeric column from a numpy array or any sequence of numbers, with the mask of a
+/// `numpy.ma.MaskedArray` (`None` for anything else).
+fn column_and_mask(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<(Vec<f64>, Option<Vec<bool>>)> {
+    let ma = obj.py().import("numpy.ma")?;
+    if obj.is_instance(&ma.getattr("MaskedArray")?)? {
+        let data = ma.call_method1("getdata", (obj,))?;
+        let mask = ma.call_method1("getmaskarray", (obj,))?;
+        let mask = mask
+            .extract::<PyReadonlyArray1<'_, bool>>()
+            .map_err(|_| input(format!("column {name:?}: expected a 1-D array of numbers")))?
+            .as_array()
+            .to_vec();
+        return Ok((plain_column(name, &data)?, Some(mask)));
+    }
+    Ok((plain_column(name, obj)?, None))
+}
+
+fn plain_column(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {
         return Ok(a.as_array().to_vec());
     }
@@ -55,7 +71,29 @@ fn column(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         .map_err(|_| input(format!("column {name:?}: expected a 1-D array of numbers")))
 }
 
+/// A numeric column (numpy array or sequence); a masked (missing) cell is an `InputError`.
+fn column(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let (c, mask) = column_and_mask(name, obj)?;
+    if let Some(k) = mask.and_then(|m| m.iter().position(|&x| x)) {
+        return Err(input(format!(
+            "column {name:?} row {}: masked (missing value), expected a number",
+            k + 1
+        )));
+    }
+    Ok(c)
+}
+
+/// The entries of `x` whose `keep` is true.
+fn kept_rows<T>(x: Vec<T>, keep: &[bool]) -> Vec<T> {
+    x.into_iter()
+        .zip(keep)
+        .filter_map(|(x, &k)| k.then_some(x))
+        .collect()
+}
+
 /// Reads a dict of columns into a table; with `ok_only`, keeps the rows whose `status` is "ok".
+/// A column with a masked cell (a `numpy.ma.MaskedArray`) on a kept row is left out, as
+/// `ahv fit` leaves out a CSV column with an empty cell.
 fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
     let status: Option<Vec<String>> = match d.get_item("status")? {
         Some(s) => Some(
@@ -77,7 +115,16 @@ fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
         if name == "status" {
             continue;
         }
-        let mut c = column(&name, &v)?;
+        let (mut c, mut mask) = column_and_mask(&name, &v)?;
+        if let Some(m) = &mask
+            && m.len() != c.len()
+        {
+            return Err(input(format!(
+                "column {name:?}: the mask has {} rows, the data {}",
+                m.len(),
+                c.len()
+            )));
+        }
         if let Some(keep) = &keep {
             if keep.len() != c.len() {
                 return Err(input(format!(
@@ -86,11 +133,11 @@ fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
                     keep.len()
                 )));
             }
-            c = c
-                .into_iter()
-                .zip(keep)
-                .filter_map(|(x, k)| k.then_some(x))
-                .collect();
+            c = kept_rows(c, keep);
+            mask = mask.map(|m| kept_rows(m, keep));
+        }
+        if mask.is_some_and(|m| m.contains(&true)) {
+            continue;
         }
         cols.insert(name, c);
     }
@@ -266,7 +313,9 @@ impl PyModel {
 }
 
 /// The twelve fits of Eqs. 2-13 on an aero and an engine table (dicts of numpy columns named as
-/// the CSV columns of `ahv aero sweep` / `ahv engine sweep`; engine rows with status "ok" only).
+/// the CSV columns of `ahv aero sweep` / `ahv engine sweep`, e.g. their results; engine rows
+/// with status "ok" only). A masked column with a masked cell on a kept row is left out, as
+/// `ahv fit` leaves out a CSV column with an empty cell.
 #[pyfunction]
 #[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None))]
 fn fit(

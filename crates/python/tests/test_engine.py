@@ -1,5 +1,6 @@
 """The scramjet model against pygasflow (oblique shocks, Rayleigh flow), its balances, and the CLI."""
 
+import csv
 import math
 
 import numpy as np
@@ -7,7 +8,7 @@ import pytest
 from pygasflow.solvers import oblique_shockwave_solver, rayleigh_solver
 
 import ahv
-from conftest import ahv_json
+from conftest import ahv_json, run_ahv
 
 GAMMA = 1.4
 R = 287.05
@@ -105,18 +106,64 @@ def test_point_equals_cli_json():
     assert p == cli
 
 
+SWEEP_AXES = dict(mach=[5.0, 6.0], alpha_deg=[0.0, 2.0], beta_deg=[0.0], altitude_km=[30.0], phi=[0.0, 0.3, 1.0])
+# Columns a status leaves without a value exactly when it is not "ok".
+PERFORMANCE = ["c_thrust_c", "c_thrust_n", "c_lift_e", "c_drag_e", "c_pitch_e",
+               "thrust_uninstalled_n", "thrust_afterbody_n", "thrust_n"]
+
+
 def test_sweep_columns_and_statuses():
-    d = ahv.engine_sweep(mach=[5.0, 6.0], alpha_deg=[0.0, 2.0], beta_deg=[0.0], altitude_km=[30.0], phi=[0.0, 0.3, 1.0])
+    d = ahv.engine_sweep(**SWEEP_AXES)
     assert len(d["mach"]) == 12
     assert list(d["phi"][:3]) == [0.0, 0.3, 1.0]
     st = np.array(d["status"])
     assert set(st) <= {"ok", "choked", "unstarted", "no_ignition", "out_of_range"}
     ok = st == "ok"
-    assert np.all(np.isfinite(d["c_thrust_c"][ok]))
-    assert np.all(np.isnan(d["c_thrust_c"][~ok]))
+    assert ok.any() and (~ok).any()
+    for name, col in d.items():
+        if name == "status":
+            continue
+        # No NaN anywhere: neither as a value nor hidden under a mask.
+        assert not np.isnan(np.ma.getdata(col)).any(), name
+        assert np.ma.getdata(col).dtype == np.float64, name
+    for name in ["mach", "alpha_deg", "beta_deg", "altitude_km", "phi", "dynamic_pressure_pa"]:
+        assert not isinstance(d[name], np.ma.MaskedArray), name
+    for name in PERFORMANCE:
+        assert isinstance(d[name], np.ma.MaskedArray), name
+        assert np.array_equal(np.ma.getmaskarray(d[name]), ~ok), name
+    # Specific impulse: also undefined without fuel.
+    assert np.array_equal(np.ma.getmaskarray(d["isp_s"]), ~ok | (d["phi"] == 0.0))
+    for name in ["fuel_flow_kg_s", "air_mass_flow_kg_s", "phi_choke"]:
+        assert isinstance(d[name], np.ma.MaskedArray), name
     one = ahv.engine_point(mach=6.0, alpha_deg=2.0, altitude_km=30.0, phi=0.3)
     k = 3 * 3 + 1
     assert d["c_thrust_c"][k] == one["c_thrust_c"]
+    assert np.ma.getmaskarray(d["c_thrust_c"])[k] == (one["c_thrust_c"] is None)
+
+
+def test_sweep_equals_cli_csv(tmp_path):
+    out = tmp_path / "engine.csv"
+    run_ahv("engine", "sweep", "--mach", "5,6", "--alpha", "0,2", "--beta", "0", "--altitude-km", "30",
+            "--phi", "0,0.3,1", "--out", str(out))
+    with open(out, newline="") as f:
+        rows = list(csv.DictReader(f))
+    d = ahv.engine_sweep(**SWEEP_AXES)
+    # Same columns in the same order, same rows.
+    assert list(d) == list(rows[0])
+    assert len(rows) == len(d["mach"])
+    assert list(d["status"]) == [r["status"] for r in rows]
+    for name, col in d.items():
+        if name == "status":
+            continue
+        mask = np.ma.getmaskarray(col)
+        data = np.ma.getdata(col)
+        for k, r in enumerate(rows):
+            cell = r[name]
+            # An empty CSV cell is a masked cell, and only that; values bit for bit (both write
+            # shortest round-trip floats).
+            assert (cell == "") == bool(mask[k]), (name, k)
+            if cell != "":
+                assert float(cell) == data[k], (name, k)
 
 
 def test_errors():

@@ -98,10 +98,26 @@ def test_bad_input_raises_input_error():
         ahv.lstsq(np.ones((3, 2)), np.ones(4))
     with pytest.raises(ahv.InputError):
         ahv.lstsq(np.ones((3, 2)), np.array([1.0, np.nan, 2.0]))
+    with pytest.raises(ahv.InputError, match="masked"):
+        ahv.lstsq(np.ones((3, 2)), np.ma.MaskedArray([1.0, 0.0, 2.0], mask=[False, True, False]))
+    # A masked array without masked cells is an ordinary column.
+    r = ahv.lstsq(np.ones((3, 1)), np.ma.MaskedArray([1.0, 2.0, 3.0], mask=False))
+    assert r["coefficients"][0] == pytest.approx(2.0)
     with pytest.raises(ahv.InputError, match="position"):
         ahv.design_matrix({"mach": np.ones(3)}, "1, mach*")
     with pytest.raises(ahv.InputError, match="unknown variable"):
         ahv.design_matrix({"mach": np.ones(3)}, "1, speed")
+
+
+def test_masked_cells_leave_a_column_out():
+    # As an empty CSV cell does for `ahv fit --data`: the column is not in the table.
+    x = np.linspace(0.0, 1.0, 11)
+    y = 1.0 + 2.0 * x
+    hole = np.ma.MaskedArray(x, mask=x == 0.5)
+    g = ahv.fit_terms({"x": x, "y": y, "hole": hole}, "y", "1, x")
+    assert np.allclose(g["coefficients"], [1.0, 2.0], rtol=0, atol=1e-12)
+    with pytest.raises(ahv.InputError, match="unknown variable"):
+        ahv.fit_terms({"x": hole, "y": y}, "y", "1, x")
 
 
 # ---------------------------------------------------------------- constraints and LASSO
@@ -316,10 +332,16 @@ def test_twelve_fits_from_numpy_tables_recover_the_paper_model():
     for k in ["c_thrust_c", "c_thrust_n", "c_lift_e", "c_drag_e", "c_pitch_e"]:
         engine[k] = np.array([o[k] for o in outs])
     engine["fuel_flow_kg_s"] = np.array([o["fuel_flow"] for o in outs])
-    # One row of another status, with garbage values: it must be ignored.
+    # Two rows of other statuses, one with garbage values, one masked as `engine_sweep` returns
+    # it: both must be ignored. A column with a masked cell on an "ok" row (`isp_s` at phi = 0)
+    # is left out, as `ahv fit` leaves out a CSV column with an empty cell.
+    n = len(engine["mach"])
     for k in engine:
-        engine[k] = np.append(engine[k], 1e6)
-    engine["status"] = ["ok"] * (len(engine["mach"]) - 1) + ["unstarted"]
+        engine[k] = np.append(engine[k], [1e6, 0.0])
+    for k in ["c_thrust_c", "c_thrust_n", "c_lift_e", "c_drag_e", "c_pitch_e", "fuel_flow_kg_s"]:
+        engine[k] = np.ma.MaskedArray(engine[k], mask=[False] * (n + 1) + [True])
+    engine["status"] = ["ok"] * n + ["unstarted", "choked"]
+    engine["isp_s"] = np.ma.MaskedArray(np.ones(n + 2), mask=[True] + [False] * (n + 1))
     fitted = ahv.fit(aero, engine)
     fd, pd = fitted.to_dict()["coefficients"], m.to_dict()["coefficients"]
     for name in pd:

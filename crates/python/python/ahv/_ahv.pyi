@@ -232,4 +232,7 @@ def engine_sweep(
     beta_deg: Sequence[float],
     altitude_km: Sequence[float],
     phi: Sequence[float],
-) -> dict[str, Any]: ...
+) -> dict[str, Any]:
+    """Columns in the CSV order of `ahv engine sweep`: the inputs and `dynamic_pressure_pa` are
+    float64 arrays, `status` a list of str, every other column a `numpy.ma.MaskedArray` masked
+    where the CSV cell is empty (no value for that status; never NaN)."""
