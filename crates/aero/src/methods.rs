@@ -940,29 +940,12 @@ pub fn habp_cone(m: f64, d: f64, g: f64) -> (f64, bool) {
     if big_s <= s0 {
         return (slender_cone_cp(m, d.tan(), g), false);
     }
-    let m2 = m * m;
-    let b2 = m2 - 1.0;
-    let bb = b2.sqrt();
-    let d0 = (s0 / m).asin();
-    let t0 = d0.tan();
-    let phi0 = std::f64::consts::LN_2 - (bb * t0).ln();
-    let am = 3.25 * m2 + 0.5 + (g + 1.0) * m2 * m2 / b2;
-    let b5 = 5.0 * m2 - 1.0;
-    let g0 = t0
-        * (4.0 * (phi0 - 1.0)
-            + t0 * t0
-                * (6.0 * phi0 * (2.0 * phi0 - 1.0) * b2 - b5 * (4.0 * phi0 - 1.0) + 4.0 * am))
-        / (m * d0.cos().powi(3));
-    let df = (sf / m).asin();
-    let (cpf, det_f) = hammitt_murthy(m, df, g);
-    if det_f {
-        return (cpf, true);
+    let b = HabpBlend::new(m, g);
+    if b.detached_at_sf {
+        return (b.cp_f, true);
     }
-    let cp0 = slender_cone_cp(m, t0, g);
-    let dsf = sf - s0;
-    let ab = (cpf - cp0 - g0 * dsf) / (dsf * dsf);
-    let x = big_s - s0;
-    (cp0 + x * (g0 + ab * x), false)
+    let x = big_s - b.s0;
+    (b.cp0 + x * (b.g0 + b.ab * x), false)
 }
 
 #[cfg(test)]

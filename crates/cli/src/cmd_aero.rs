@@ -391,20 +391,9 @@ impl AxesDeg {
 }
 
 fn sweep_axes(a: &SweepArgs) -> Result<AxesDeg> {
-    let paper = a.preset.as_deref() == Some("paper");
-    let pick = |name: &str,
-                given: &Option<String>,
-                preset: &str,
-                default: Option<&str>|
-     -> Result<Vec<f64>> {
-        match (given, paper, default) {
-            (Some(t), _, _) => parse_range(name, t),
-            (None, true, _) => parse_range(name, preset),
-            (None, false, Some(d)) => parse_range(name, d),
-            (None, false, None) => Err(input_error(format!(
-                "--{name} is required without --preset"
-            ))),
-        }
+    let paper = crate::util::paper_preset(a.preset.as_deref())?;
+    let pick = |name: &str, given: &Option<String>, preset: &str, default: Option<&str>| {
+        crate::util::sweep_axis(name, given, paper, preset, default)
     };
     Ok(AxesDeg {
         values: [

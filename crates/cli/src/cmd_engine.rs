@@ -224,28 +224,9 @@ fn point(a: PointArgs) -> Result<()> {
 pub(crate) const SWEEP_HEADER: &str = "mach,alpha_deg,beta_deg,altitude_km,phi,c_thrust_c,c_thrust_n,c_lift_e,c_drag_e,c_pitch_e,fuel_flow_kg_s,status,thrust_uninstalled_n,thrust_afterbody_n,thrust_n,isp_s,air_mass_flow_kg_s,dynamic_pressure_pa,phi_choke";
 
 fn sweep(a: SweepArgs) -> Result<()> {
-    let paper = match a.preset.as_deref() {
-        None => false,
-        Some("paper") => true,
-        Some(other) => {
-            return Err(input_error(format!(
-                "--preset {other:?}: the only preset is \"paper\""
-            )));
-        }
-    };
-    let axis = |name: &str,
-                given: &Option<String>,
-                paper_default: &str,
-                plain_default: Option<&str>|
-     -> Result<Vec<f64>> {
-        match (given, paper, plain_default) {
-            (Some(t), _, _) => parse_range(name, t),
-            (None, true, _) => parse_range(name, paper_default),
-            (None, false, Some(d)) => parse_range(name, d),
-            (None, false, None) => Err(input_error(format!(
-                "--{name} is required (or use --preset paper)"
-            ))),
-        }
+    let paper = crate::util::paper_preset(a.preset.as_deref())?;
+    let axis = |name: &str, given: &Option<String>, preset: &str, default: Option<&str>| {
+        crate::util::sweep_axis(name, given, paper, preset, default)
     };
     let mach = axis("mach", &a.mach, "5:7:0.25", None)?;
     let alpha = axis("alpha", &a.alpha, "-2:10:1", Some("0"))?;

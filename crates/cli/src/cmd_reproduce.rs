@@ -49,22 +49,6 @@ pub(crate) struct ReproduceArgs {
 /// The Table 6 flight points of the paper: (V m/s, H km).
 const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)];
 
-/// The paper's Table 5 RE values [%], in the order of the model-file coefficient names.
-const TABLE5: [(&str, &str, f64); 12] = [
-    ("c_lift_a", "C_La", 4.91),
-    ("c_drag_a", "C_Da", 5.45),
-    ("c_side", "C_Y", 4.05),
-    ("c_roll", "C_l", 9.10),
-    ("c_pitch_a", "C_ma", 7.31),
-    ("c_yaw", "C_n", 8.59),
-    ("c_lift_e", "C_Le", 1.60),
-    ("c_drag_e", "C_De", 2.56),
-    ("c_pitch_e", "C_me", 1.59),
-    ("c_thrust_c", "C_Tc", 1.54),
-    ("c_thrust_n", "C_Tn", 1.59),
-    ("fuel_flow", "dm_f/dt", 5.81),
-];
-
 struct Step {
     name: String,
     secs: f64,
@@ -618,7 +602,11 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          | coefficient | paper symbol | RE % (ours, Eq. 1) | RE % (paper Table 5) |\n|---|---|---|---|"
     );
     let re = x.fit.get("re_percent").cloned().unwrap_or(Value::Null);
-    for (key, sym, paper) in TABLE5 {
+    for ((key, sym), paper) in ahv::fit::COEFFICIENTS
+        .iter()
+        .zip(ahv::fit::PAPER_SYMBOLS)
+        .zip(ahv::fit::TABLE5_RE_PERCENT)
+    {
         let _ = writeln!(
             w,
             "| {key} | {sym} | {} | {paper:.2} |",

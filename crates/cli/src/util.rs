@@ -86,6 +86,37 @@ pub(crate) fn parse_range(name: &str, text: &str) -> Result<Vec<f64>> {
     }
 }
 
+/// Whether `--preset` asks for the paper's grid (`paper`, the only preset); any other name is
+/// an input error.
+pub(crate) fn paper_preset(preset: Option<&str>) -> Result<bool> {
+    match preset {
+        None => Ok(false),
+        Some("paper") => Ok(true),
+        Some(other) => Err(input_error(format!(
+            "--preset {other:?}: the only preset is \"paper\""
+        ))),
+    }
+}
+
+/// One sweep axis: the user's `--name` text, else the paper preset's grid, else the plain
+/// default; an error naming the flag when none applies.
+pub(crate) fn sweep_axis(
+    name: &str,
+    given: &Option<String>,
+    paper: bool,
+    paper_default: &str,
+    plain_default: Option<&str>,
+) -> Result<Vec<f64>> {
+    match (given, paper, plain_default) {
+        (Some(t), _, _) => parse_range(name, t),
+        (None, true, _) => parse_range(name, paper_default),
+        (None, false, Some(d)) => parse_range(name, d),
+        (None, false, None) => Err(input_error(format!(
+            "--{name} is required (or use --preset paper)"
+        ))),
+    }
+}
+
 /// Writes `bytes` to `path` atomically: a temporary file in the same folder, fsync, rename.
 /// An interrupted run never leaves a truncated file under the final name.
 pub(crate) fn atomic_write(path: &Path, bytes: &[u8]) -> Result<()> {

@@ -54,5 +54,5 @@ pub use model::{
     COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, ModelInputs, ModelOutputs,
     VARIABLES, Validity, VehicleData,
 };
-pub use paper::{READINGS, Readings, TABLE5_RE_PERCENT};
+pub use paper::{PAPER_SYMBOLS, READINGS, Readings, TABLE5_RE_PERCENT};
 pub use terms::{Term, TermList};

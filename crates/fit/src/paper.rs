@@ -314,6 +314,11 @@ pub const TABLE5_RE_PERCENT: [f64; 12] = [
     4.91, 5.45, 4.05, 9.10, 7.31, 8.59, 1.54, 1.59, 1.60, 2.56, 1.59, 5.81,
 ];
 
+/// The paper's symbols of the twelve coefficients, in the order of [`crate::COEFFICIENTS`].
+pub const PAPER_SYMBOLS: [&str; 12] = [
+    "C_La", "C_Da", "C_Y", "C_l", "C_ma", "C_n", "C_Tc", "C_Tn", "C_Le", "C_De", "C_me", "dm_f/dt",
+];
+
 /// Builds one coefficient from `(value, template)` pairs; templates use `{a}`, `{b}`, `{e1}`,
 /// `{e2}`, `{r}` for the angles and `{M}` for `(mach*cos(beta_deg))`.
 fn coef(pairs: &[(f64, &str)], angles: AngleReading, re: f64) -> CoefficientModel {

@@ -228,7 +228,7 @@ mod tests {
             for k in 0..=20_000 {
                 // x from 1e-21 to 1, log-spaced, off the binary boundaries and on them.
                 let x = 10f64.powf(-21.0 * k as f64 / 20_000.0);
-                for x in [x, 2f64.powi(-(k % 70) as i32)] {
+                for x in [x, 2f64.powi(-(k % 70))] {
                     let r = x.powf(p);
                     worst = worst.max((t.eval(x) - r).abs() / r);
                 }

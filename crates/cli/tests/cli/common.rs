@@ -25,6 +25,23 @@ pub(crate) fn ahv_json(args: &[&str]) -> serde_json::Value {
     v
 }
 
+/// The twelve coefficient keys of model files and RE reports (INTERFACE.md), in file order.
+#[allow(dead_code)]
+pub(crate) const MODEL_KEYS: [&str; 12] = [
+    "c_lift_a",
+    "c_drag_a",
+    "c_side",
+    "c_roll",
+    "c_pitch_a",
+    "c_yaw",
+    "c_thrust_c",
+    "c_thrust_n",
+    "c_lift_e",
+    "c_drag_e",
+    "c_pitch_e",
+    "fuel_flow",
+];
+
 /// A fresh temporary folder.
 #[allow(dead_code)]
 pub(crate) fn tmp() -> tempfile::TempDir {

@@ -52,20 +52,7 @@ fn paper_then_eval() {
         assert!(model["vehicle"][k].is_number(), "vehicle.{k}");
     }
     assert_eq!(model["vehicle"]["ixz_kg_m2"], 43.0);
-    let names = [
-        "c_lift_a",
-        "c_drag_a",
-        "c_side",
-        "c_roll",
-        "c_pitch_a",
-        "c_yaw",
-        "c_thrust_c",
-        "c_thrust_n",
-        "c_lift_e",
-        "c_drag_e",
-        "c_pitch_e",
-        "fuel_flow",
-    ];
+    let names = crate::common::MODEL_KEYS;
     for n in names {
         let c = &model["coefficients"][n];
         assert_eq!(
@@ -271,20 +258,7 @@ fn twelve_fits_recover_the_paper_model() {
         "--json",
     ]);
     let re = v["re_percent"].as_object().unwrap();
-    let names = [
-        "c_lift_a",
-        "c_drag_a",
-        "c_side",
-        "c_roll",
-        "c_pitch_a",
-        "c_yaw",
-        "c_thrust_c",
-        "c_thrust_n",
-        "c_lift_e",
-        "c_drag_e",
-        "c_pitch_e",
-        "fuel_flow",
-    ];
+    let names = crate::common::MODEL_KEYS;
     assert_eq!(re.len(), 12);
     for n in names {
         // Noise-free data with the model's own structure: RE at round-off level.

@@ -47,20 +47,7 @@ fn quick_reproduce_report_structure() {
     let svgs = report.matches(".svg)").count();
     assert!(svgs >= 6, "at least six SVG figures linked ({svgs})");
     // Tables: the RE table has all twelve coefficients; Table 6 rows for both models.
-    for key in [
-        "c_lift_a",
-        "c_drag_a",
-        "c_side",
-        "c_roll",
-        "c_pitch_a",
-        "c_yaw",
-        "c_thrust_c",
-        "c_thrust_n",
-        "c_lift_e",
-        "c_drag_e",
-        "c_pitch_e",
-        "fuel_flow",
-    ] {
+    for key in crate::common::MODEL_KEYS {
         assert!(report.contains(&format!("| {key} |")), "RE table row {key}");
     }
     assert_eq!(
