@@ -49,6 +49,10 @@ pub(crate) struct ReproduceArgs {
 /// The Table 6 flight points of the paper: (V m/s, H km).
 const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)];
 
+/// δT of the report's engine operating points at Mach 5, 6, 7 (30 km): below the choking
+/// equivalence ratio at Mach 5 (≈ 0.29), so that the three compare at the same δT.
+const ENGINE_POINT_PHI: &str = "0.25";
+
 struct Step {
     name: String,
     secs: f64,
@@ -266,7 +270,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
                 "--altitude-km",
                 "30",
                 "--phi",
-                "0.5",
+                ENGINE_POINT_PHI,
                 "--json",
             ],
             &cfg,
@@ -569,7 +573,7 @@ fn render_report(x: &ReportInputs<'_>) -> String {
     let _ = writeln!(
         w,
         "## Scramjet (Fig. 6)\n\nTable: [engine.csv](engine.csv).\n\n![Fig. 6](fig6_engine.svg)\n\n\
-         Operating points at α = 0, β = 0, H = 30 km, δT = 0.5 (`ahv engine point`):\n\n\
+         Operating points at α = 0, β = 0, H = 30 km, δT = {ENGINE_POINT_PHI} (`ahv engine point`):\n\n\
          | Mach | status | thrust N | uninstalled N | afterbody N | afterbody share | fuel kg/s | Isp s |\n\
          |---|---|---|---|---|---|---|---|"
     );
@@ -761,7 +765,32 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          - Moment reference point, wing place and hinge, tail size and engine details are not in \
          Table 1: they are the documented choices of the default configuration (`ahv config default`).\n\
          - The scramjet is a perfect-gas model (constant c_p, γ); it overstates the temperature rise \
-         at φ = 1 against equilibrium chemistry (see the scramjet crate documentation).\n"
+         at φ = 1 against equilibrium chemistry (see the scramjet crate documentation).\n\
+         - Uninstalled thrust at a fixed δT does not rise with Mach here (the operating points \
+         above: {}), where the paper says it rises at a falling rate. With the Table 1 cowl lip \
+         the inlet captures (nearly) its whole stream tube over Mach 5–7 (capture ratio {}), so \
+         the air mass flow grows like V while the velocity gain per unit mass from a fixed heat \
+         release falls like 1/V: \
+         their product is flat, and inlet and Rayleigh losses tilt it slightly down. At a fixed \
+         fraction of each Mach's choking δT it does rise (tested in the scramjet crate); the paper's \
+         rising trend would need a capture that still grows with Mach, i.e. spillage up to Mach 7.\n\
+         - Several own fits have a larger RE than Table 5 (table above): the term structures are \
+         the paper's Eqs. 2–13 (plus the β² and δr² terms named above), fitted to this toolchain's \
+         database over the whole Table 3 grid; [fit.md](fit.md) plots predicted against data for \
+         each coefficient and shows where the residuals lie. No terms were added to chase RE.\n",
+        x.engine_points
+            .iter()
+            .map(|(m, p)| format!(
+                "Ma {m}: {} N",
+                fmt(num(p, "thrust_uninstalled_n"), 1)
+            ))
+            .collect::<Vec<_>>()
+            .join(", "),
+        x.engine_points
+            .iter()
+            .map(|(m, p)| format!("{} at Ma {m}", fmt(num(p, "capture_ratio"), 3)))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let _ = writeln!(w, "## Timing\n\n| step | seconds |\n|---|---|");
     for st in x.steps {
