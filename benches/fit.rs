@@ -1,8 +1,13 @@
-//! Criterion benches for the fit area: model evaluation (the paper model, all twelve
-//! coefficients and totals), design-matrix assembly from compiled terms, and a least-squares fit
+//! Criterion benches for the fit area: model evaluation (all twelve coefficients and totals: one
+//! point of the paper model and of a model with the extended fit set's terms, and 1000 points of
+//! the paper model), design-matrix assembly from compiled terms, and a least-squares fit
 //! of a tall design (the size of a coarse aero sweep). Short settings: these run on a shared box.
 
-use ahv::fit::{Design, FitOptions, Model, ModelInputs, Readings, TermList, least_squares};
+use ahv::fit::fitset::EXTENDED_FITS_TOML;
+use ahv::fit::{
+    COEFFICIENTS, CoefficientModel, Coefficients, Design, FitOptions, FitSet, Model, ModelInputs,
+    Readings, TermList, least_squares,
+};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
@@ -25,10 +30,51 @@ fn inputs(n: usize) -> Vec<ModelInputs> {
         .collect()
 }
 
+/// A model with the terms of the extended fit set (`fits_extended.toml`, what `ahv reproduce`
+/// fits): the paper's value where the paper model has the same term, 1e-4 for the extra terms.
+/// Evaluation cost depends on the terms only, not on the values.
+fn fitted_extended(paper: &Model) -> Model {
+    let set = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
+    let models = COEFFICIENTS.map(|name| {
+        let terms = set.get(name).unwrap().terms.clone();
+        let p = paper.coefficients().get(name).unwrap();
+        let values = terms
+            .iter()
+            .map(|t| {
+                p.terms
+                    .iter()
+                    .position(|q| q == t)
+                    .map_or(1e-4, |k| p.values[k])
+            })
+            .collect();
+        CoefficientModel::new(terms, values, None)
+    });
+    Model::new(
+        "fit",
+        paper.vehicle.clone(),
+        paper.validity.clone(),
+        Coefficients::from_array(models),
+    )
+    .unwrap()
+}
+
 fn model_eval(c: &mut Criterion) {
     let m = Model::paper(&Readings::default());
+    let fitted = fitted_extended(&m);
+    let x = ModelInputs {
+        mach: 6.0,
+        alpha_deg: 4.0,
+        beta_deg: 1.0,
+        de1_deg: 2.0,
+        de2_deg: -1.0,
+        dr_deg: 0.5,
+        altitude_km: 30.0,
+        phi: 0.5,
+    };
     let xs = inputs(1000);
     let mut g = c.benchmark_group("fit/model_eval");
+    g.bench_function("paper", |b| b.iter(|| m.eval(black_box(&x))));
+    g.bench_function("fitted_extended", |b| b.iter(|| fitted.eval(black_box(&x))));
     g.throughput(Throughput::Elements(xs.len() as u64));
     g.bench_function("paper_1000_points", |b| {
         b.iter(|| {

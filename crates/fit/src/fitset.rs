@@ -550,6 +550,9 @@ mod tests {
         // Model file round trip of a fitted model.
         let back = Model::from_json_str(&all.model.to_json_string()).unwrap();
         assert_eq!(back, all.model);
+        // The fitted model's one-DAG evaluation gives the per-term interpreter's bits.
+        crate::program::tests::assert_bit_identical(&all.model, "fitted model", 2000, 5);
+        crate::program::tests::assert_bit_identical(&back, "reloaded fitted model", 500, 6);
     }
 
     #[test]

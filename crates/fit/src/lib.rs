@@ -4,11 +4,14 @@
 //! (the reason it is a crate of its own: the fits and the model format are shared by the CLI,
 //! the Python wheel and the dynamics, which must not pull in the panel methods).
 //!
-//! - [`terms`]: the `--terms` language (INTERFACE.md), parsed once into a compiled stack
-//!   program; evaluating a row does no string work.
+//! - [`terms`]: the `--terms` language (INTERFACE.md), parsed once and compiled into one
+//!   expression DAG per term list (shared subexpressions computed once); evaluating a row does no
+//!   string work.
 //! - [`model`]: the `ahv-model/1` file ([`Model`], [`VehicleData`], [`Validity`]), evaluation of
 //!   the twelve coefficients of Eqs. 2–13 and the totals of Eqs. 14–17:
-//!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
+//!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`; the
+//!   twelve term lists are compiled into one DAG, so [`Model::eval`] computes each shared
+//!   subexpression once.
 //! - [`paper`]: the paper's published model with its [`Readings`] switches.
 //! - [`lstsq`]: weighted least squares with faer (QR; SVD minimum norm when rank-deficient), RE
 //!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
@@ -37,6 +40,7 @@ pub mod fitset;
 pub mod lstsq;
 pub mod model;
 pub mod paper;
+mod program;
 pub mod terms;
 
 pub use constrained::{

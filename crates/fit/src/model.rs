@@ -5,8 +5,25 @@
 //! (angles in degrees, altitude in km, `phi` = δT); the totals follow Eqs. 14–17:
 //! `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
 //! Terms are compiled once when the model is built or loaded; [`Model::eval`] does no string work.
+//!
+//! Evaluation: [`Model::new`] compiles all twelve term lists into **one** expression DAG with
+//! common subexpressions merged (hash-consing; the crate-private `program` module), so that
+//! `cos(beta_deg)`, `mach*cos(beta_deg)`, `alpha_deg^2`, `de1_deg+de2_deg` and the like are
+//! computed once per call however many terms and coefficients use them: the extended fit set
+//! (`data/fits_extended.toml`, 80 terms, some 250 interpreter steps) is 35 nodes, among them
+//! one `cos` and one `sqrt`, and the paper model (79 terms) 34. [`Model::eval`] runs the
+//! DAG into a small stack buffer, then forms the twelve sums `Σ values[k] · term_k` side by side,
+//! each in its own term order from 0 (a shorter list is padded with `1 · (−0)`, which leaves
+//! every sum unchanged). The results are bit-identical to evaluating each term on its own with
+//! [`crate::terms::CompiledTerm::eval`] and summing (tested on random points, special values
+//! included, for the paper model in each reading and for fitted term sets; a NaN result is a
+//! NaN either way). Measured (`cargo bench --bench fit -- model_eval`, shared 2-core box): one
+//! `eval` of the paper model or the extended fitted model about 160 ns, was 4.1–4.4 µs with a
+//! stack interpreter per term; the 6-DOF right-hand side with the paper model (`cargo bench
+//! --bench dynamics -- rhs_fit_model`) about 0.55 µs, was 4.3 µs (hand-coded equations: 0.38 µs).
 
 use crate::error::{Error, Result};
+use crate::program::{Program, index_mask};
 use crate::terms::TermList;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -516,7 +533,24 @@ pub struct Model {
     /// Variable ranges the model is valid for.
     pub validity: Validity,
     coefficients: Coefficients,
-    compiled: Vec<TermList>,
+    compiled: Compiled,
+}
+
+/// The twelve coefficients compiled together (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+struct Compiled {
+    /// Every term of the twelve lists, one list after the other, in one DAG.
+    program: Program,
+    /// Row `j` holds the `j`-th term of every coefficient ([`COEFFICIENTS`] order); a list
+    /// shorter than the longest is padded with `1 · (−0)`, which adds nothing to any sum.
+    rows: Vec<TermRow>,
+}
+
+/// The `j`-th term of each of the twelve coefficients: value and the slot of the term's value.
+#[derive(Clone, Debug, PartialEq)]
+struct TermRow {
+    values: [f64; 12],
+    slots: [u32; 12],
 }
 
 impl TryFrom<ModelFile> for Model {
@@ -562,7 +596,7 @@ impl Model {
         coefficients: Coefficients,
     ) -> Result<Model> {
         vehicle.check()?;
-        let mut compiled = Vec::with_capacity(12);
+        let mut lists = Vec::with_capacity(12);
         for (name, c) in COEFFICIENTS.iter().zip(coefficients.as_array()) {
             if c.terms.len() != c.values.len() {
                 return Err(Error::invalid(
@@ -585,8 +619,38 @@ impl Model {
                     Error::invalid(format!("coefficients.{name}.terms"), e, "valid terms")
                 })?
             };
-            compiled.push(list);
+            lists.push(list);
         }
+        // The last expression is the padding constant −0: `s + 1·(−0)` is `s` for every `s`
+        // (−0 + −0 = −0, +0 + −0 = +0, NaN stays the same NaN).
+        let pad = crate::terms::Expr::Num(-0.0);
+        let program = Program::compile(
+            lists
+                .iter()
+                .flat_map(|l| l.terms())
+                .map(|t| &t.expr)
+                .chain([&pad]),
+            &VARIABLES,
+        )?;
+        let slots = program.slots();
+        let pad_slot = slots[slots.len() - 1];
+        let longest = lists.iter().map(TermList::len).max().unwrap_or(0);
+        let mut rows = vec![
+            TermRow {
+                values: [1.0; 12],
+                slots: [pad_slot; 12],
+            };
+            longest
+        ];
+        let mut first = 0;
+        for (i, (l, c)) in lists.iter().zip(coefficients.as_array()).enumerate() {
+            for (j, &v) in c.values.iter().enumerate() {
+                rows[j].values[i] = v;
+                rows[j].slots[i] = slots[first + j];
+            }
+            first += l.len();
+        }
+        let compiled = Compiled { program, rows };
         Ok(Model {
             source: source.into(),
             description: String::new(),
@@ -644,17 +708,24 @@ impl Model {
 
     /// Evaluates every coefficient and the totals at one point (no checks: values are finite
     /// for finite inputs inside the terms' domain, e.g. Mach ≥ 0 under a square root).
+    ///
+    /// Runs the model's one expression DAG (see the module docs) and sums each coefficient
+    /// `Σ values[k] · term_k` in term order: the same bits as evaluating every term on its own.
     #[inline]
     pub fn eval(&self, x: &ModelInputs) -> ModelOutputs {
         let vars = x.as_array();
-        let mut v = [0.0; 12];
-        for ((o, list), c) in v
-            .iter_mut()
-            .zip(&self.compiled)
-            .zip(self.coefficients.as_array())
-        {
-            *o = list.dot(&c.values, &vars);
-        }
+        let c = &self.compiled;
+        let v = c.program.with_values(&vars, |val| {
+            // Twelve independent sums, each in its own term order.
+            let mask = index_mask(val.len());
+            let mut s = [0.0; 12];
+            for row in &c.rows {
+                for ((s, &w), &k) in s.iter_mut().zip(&row.values).zip(&row.slots) {
+                    *s += w * val[k as usize & mask];
+                }
+            }
+            s
+        });
         ModelOutputs::from_twelve(v)
     }
 

@@ -1,6 +1,13 @@
 //! The `--terms` language (INTERFACE.md, `ahv fit`): a comma-separated list of terms, each an
-//! expression over named variables, parsed once and compiled to a small stack program so that
-//! evaluating a row does no string work.
+//! expression over named variables, parsed once and compiled so that evaluating a row does no
+//! string work.
+//!
+//! Evaluation: a [`TermList`] compiles its terms twice. [`TermList::eval_into`],
+//! [`TermList::dot`] and [`TermList::design_row_major`] run the whole list as one hash-consed
+//! expression DAG (crate-private `program` module: a subexpression shared by several terms, e.g.
+//! `mach*cos(beta_deg)`, is computed once per row, into a value buffer sized to the list), and
+//! [`CompiledTerm`] keeps the per-term stack interpreter ([`TermList::compiled`]), the reference
+//! the DAG is tested against bit for bit.
 //!
 //! Grammar (whitespace is ignored):
 //! ```text
@@ -23,6 +30,7 @@
 //! the degree rule is decided by variable names only.
 
 use crate::error::{Error, Result};
+use crate::program::{Program, index_mask};
 use std::fmt;
 
 /// A function of the term language.
@@ -451,6 +459,9 @@ enum Op {
 const MAX_STACK: usize = 128;
 
 /// A term compiled against a list of variable names: evaluation reads `vars[index]`.
+///
+/// A stack interpreter, one term at a time: the reference for the whole-list evaluation of
+/// [`TermList`], which gives the same bits and is several times faster.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompiledTerm {
     ops: Vec<Op>,
@@ -579,6 +590,7 @@ pub struct TermList {
     terms: Vec<Term>,
     names: Vec<String>,
     compiled: Vec<CompiledTerm>,
+    program: Program,
 }
 
 impl TermList {
@@ -632,10 +644,12 @@ impl TermList {
             .iter()
             .map(|t| CompiledTerm::compile(t, names))
             .collect::<Result<Vec<_>>>()?;
+        let program = Program::compile(terms.iter().map(|t| &t.expr), names)?;
         Ok(TermList {
             terms,
             names: names.iter().map(|s| s.to_string()).collect(),
             compiled,
+            program,
         })
     }
 
@@ -669,22 +683,35 @@ impl TermList {
         &self.names
     }
 
-    /// Evaluates every term at one point (`vars` in the order of [`Self::names`]) into `out`.
-    #[inline]
-    pub fn eval_into(&self, vars: &[f64], out: &mut [f64]) {
-        for (o, c) in out.iter_mut().zip(&self.compiled) {
-            *o = c.eval(vars);
-        }
+    /// The terms compiled one by one (the reference interpreter: [`CompiledTerm::eval`] gives
+    /// the same bits as [`Self::eval_into`], more slowly).
+    pub fn compiled(&self) -> &[CompiledTerm] {
+        &self.compiled
     }
 
-    /// `Σ values[k] · term_k(vars)`, summed in term order.
+    /// Evaluates every term at one point (`vars` in the order of [`Self::names`]; a missing
+    /// value reads 0) into `out` (as many terms as `out` holds).
+    #[inline]
+    pub fn eval_into(&self, vars: &[f64], out: &mut [f64]) {
+        self.program.with_values(vars, |val| {
+            let mask = index_mask(val.len());
+            for (o, &s) in out.iter_mut().zip(self.program.slots()) {
+                *o = val[s as usize & mask];
+            }
+        });
+    }
+
+    /// `Σ values[k] · term_k(vars)`, summed in term order (from 0, one product at a time).
     #[inline]
     pub fn dot(&self, values: &[f64], vars: &[f64]) -> f64 {
-        let mut s = 0.0;
-        for (v, c) in values.iter().zip(&self.compiled) {
-            s += v * c.eval(vars);
-        }
-        s
+        self.program.with_values(vars, |val| {
+            let mask = index_mask(val.len());
+            let mut s = 0.0;
+            for (v, &k) in values.iter().zip(self.program.slots()) {
+                s += v * val[k as usize & mask];
+            }
+            s
+        })
     }
 
     /// The design matrix, row-major (`rows × len()`), from columns given in the order of
@@ -710,12 +737,16 @@ impl TermList {
         let k = self.len();
         let mut out = vec![0.0; rows * k];
         let mut vars = vec![0.0; self.names.len()];
+        let mut values = vec![0.0; self.program.len()];
         for r in 0..rows {
             for (v, c) in vars.iter_mut().zip(columns) {
                 *v = c[r];
             }
             let row = &mut out[r * k..(r + 1) * k];
-            self.eval_into(&vars, row);
+            self.program.run(&vars, &mut values);
+            for (o, &s) in row.iter_mut().zip(self.program.slots()) {
+                *o = values[s as usize];
+            }
             if let Some(j) = row.iter().position(|x| !x.is_finite()) {
                 return Err(Error::invalid(
                     format!("term {:?} on row {}", self.terms[j].text, r + 1),

@@ -1,0 +1,861 @@
+//! Whole-list evaluation: any number of terms compiled into one expression DAG.
+//!
+//! [`Program::compile`] walks the parsed terms ([`Expr`]) once and hash-conses every subtree
+//! (common subexpression elimination: a node is keyed on its operation, its operand node ids and
+//! its constant parameter, with `f64` constants keyed by their bits), so that a subexpression that
+//! recurs across terms, e.g. `cos(beta_deg)`, `mach*cos(beta_deg)`, `alpha_deg^2` or
+//! `de1_deg+de2_deg`, is computed once per evaluation. The nodes live in one value buffer:
+//!
+//! ```text
+//! [ variables (one slot per name) | constants | computed nodes, in topological order ]
+//! ```
+//!
+//! [`Program::run`] copies the variables and constants in and evaluates each computed node once,
+//! in order; a term is then just the slot of its root node ([`Program::slots`]). The nodes are
+//! ordered ([`schedule`]) into runs of one kind (products, sums, differences, quotients, the
+//! rest), and each run of arithmetic is one loop over operand pairs with no dispatch per node.
+//! [`Program::with_values`] keeps the buffer on the stack in a power-of-two array (32 to 512
+//! slots; on the heap past that), so that masked indices (see [`index_mask`]) need no bounds
+//! checks; nothing is zeroed per node or per term.
+//!
+//! **Bit-identical to the term interpreter** ([`crate::terms::CompiledTerm::eval`]): every node
+//! performs exactly the floating-point operation the interpreter performs, on the same operands
+//! in the same order (no reassociation, no commutation of operands, no contraction into fused
+//! multiply-adds), and IEEE operations are deterministic, so sharing a node cannot change a value.
+//! (A NaN result is a NaN either way, but its sign and payload are not pinned down: Rust leaves
+//! them unspecified, and the compiler may swap the operands of a product of two NaNs.)
+//! Two rewrites keep this property and are checked by tests against the interpreter:
+//! - An integer power `x^n`, 2 ≤ |n| ≤ 64, becomes the multiplications of binary exponentiation,
+//!   in the order `powi` performs them (`r = x^(2^i)` at the lowest set bit, then
+//!   `r = r * x^(2^j)` for each higher set bit `j`, the squares `x^(2^j)` by repeated squaring,
+//!   then `1/r` for n < 0), which is how `powi` is implemented (compiler-builtins' `__powidf2`,
+//!   and LLVM's expansion for a constant exponent). The squares are shared nodes: `alpha_deg^2`
+//!   and `alpha_deg^3` cost two multiplications together. `x^0` is the constant 1 (as `powi`
+//!   returns for every `x`); `x^1` and `x^-1` stay `powi` calls.
+//! - A node whose operands are all constants is folded into a constant at compile time, by the
+//!   same operation.
+
+use crate::error::{Error, Result};
+use crate::terms::{Expr, Func};
+use std::collections::HashMap;
+
+/// One computed node: the operation and its operand slots.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Node {
+    Neg(u32),
+    Add(u32, u32),
+    Sub(u32, u32),
+    Mul(u32, u32),
+    Div(u32, u32),
+    PowI(u32, i32),
+    PowF(u32, f64),
+    Sqrt(u32),
+    Cos(u32),
+    Sin(u32),
+    CosDeg(u32),
+    SinDeg(u32),
+}
+
+impl Node {
+    /// The value of the node, operands read through `v` (the interpreter's operations exactly).
+    #[inline(always)]
+    fn apply(self, v: impl Fn(u32) -> f64) -> f64 {
+        match self {
+            Node::Neg(a) => -v(a),
+            Node::Add(a, b) => v(a) + v(b),
+            Node::Sub(a, b) => v(a) - v(b),
+            Node::Mul(a, b) => v(a) * v(b),
+            Node::Div(a, b) => v(a) / v(b),
+            Node::PowI(a, e) => v(a).powi(e),
+            Node::PowF(a, e) => v(a).powf(e),
+            Node::Sqrt(a) => v(a).sqrt(),
+            Node::Cos(a) => v(a).cos(),
+            Node::Sin(a) => v(a).sin(),
+            Node::CosDeg(a) => v(a).to_radians().cos(),
+            Node::SinDeg(a) => v(a).to_radians().sin(),
+        }
+    }
+
+    /// The same node with every operand passed through `f`.
+    fn map(self, f: impl Fn(u32) -> u32) -> Node {
+        match self {
+            Node::Neg(a) => Node::Neg(f(a)),
+            Node::Add(a, b) => Node::Add(f(a), f(b)),
+            Node::Sub(a, b) => Node::Sub(f(a), f(b)),
+            Node::Mul(a, b) => Node::Mul(f(a), f(b)),
+            Node::Div(a, b) => Node::Div(f(a), f(b)),
+            Node::PowI(a, e) => Node::PowI(f(a), e),
+            Node::PowF(a, e) => Node::PowF(f(a), e),
+            Node::Sqrt(a) => Node::Sqrt(f(a)),
+            Node::Cos(a) => Node::Cos(f(a)),
+            Node::Sin(a) => Node::Sin(f(a)),
+            Node::CosDeg(a) => Node::CosDeg(f(a)),
+            Node::SinDeg(a) => Node::SinDeg(f(a)),
+        }
+    }
+
+    /// The operands (one or two).
+    fn operands(self) -> (u32, Option<u32>) {
+        match self {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (a, Some(b)),
+            Node::Neg(a)
+            | Node::PowI(a, _)
+            | Node::PowF(a, _)
+            | Node::Sqrt(a)
+            | Node::Cos(a)
+            | Node::Sin(a)
+            | Node::CosDeg(a)
+            | Node::SinDeg(a) => (a, None),
+        }
+    }
+
+    /// The hash-consing key: operation tag, operands, and the parameter's bits.
+    fn key(self) -> (u8, u32, u64) {
+        match self {
+            Node::Neg(a) => (0, a, 0),
+            Node::Add(a, b) => (1, a, u64::from(b)),
+            Node::Sub(a, b) => (2, a, u64::from(b)),
+            Node::Mul(a, b) => (3, a, u64::from(b)),
+            Node::Div(a, b) => (4, a, u64::from(b)),
+            // The exponent's two's-complement bits, zero-extended: distinct for distinct `e`.
+            Node::PowI(a, e) => (5, a, u64::from(e as u32)),
+            Node::PowF(a, e) => (6, a, e.to_bits()),
+            Node::Sqrt(a) => (7, a, 0),
+            Node::Cos(a) => (8, a, 0),
+            Node::Sin(a) => (9, a, 0),
+            Node::CosDeg(a) => (10, a, 0),
+            Node::SinDeg(a) => (11, a, 0),
+        }
+    }
+}
+
+/// What a builder id stands for.
+#[derive(Clone, Copy)]
+enum Entry {
+    Var(u32),
+    Const(f64),
+    Node(Node),
+}
+
+/// Hash-consing builder over builder ids (creation order, which is topological).
+struct Builder<'a> {
+    names: &'a [&'a str],
+    entries: Vec<Entry>,
+    vars: HashMap<u32, u32>,
+    consts: HashMap<u64, u32>,
+    nodes: HashMap<(u8, u32, u64), u32>,
+}
+
+impl Builder<'_> {
+    fn push(&mut self, e: Entry) -> u32 {
+        // Builder ids fit u32 (checked in `Program::compile`: far more would not fit in memory).
+        let id = self.entries.len() as u32;
+        self.entries.push(e);
+        id
+    }
+
+    fn var(&mut self, i: u32) -> u32 {
+        if let Some(&id) = self.vars.get(&i) {
+            return id;
+        }
+        let id = self.push(Entry::Var(i));
+        self.vars.insert(i, id);
+        id
+    }
+
+    fn constant(&mut self, v: f64) -> u32 {
+        if let Some(&id) = self.consts.get(&v.to_bits()) {
+            return id;
+        }
+        let id = self.push(Entry::Const(v));
+        self.consts.insert(v.to_bits(), id);
+        id
+    }
+
+    fn const_value(&self, id: u32) -> Option<f64> {
+        match self.entries[id as usize] {
+            Entry::Const(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// The id of `node` (operands are builder ids): folded when every operand is a constant,
+    /// an existing id when the same node was built before.
+    fn node(&mut self, node: Node) -> u32 {
+        let (a, b) = node.operands();
+        let all_const =
+            self.const_value(a).is_some() && b.is_none_or(|b| self.const_value(b).is_some());
+        if all_const {
+            let v = node.apply(|i| self.const_value(i).unwrap_or(0.0));
+            return self.constant(v);
+        }
+        let key = node.key();
+        if let Some(&id) = self.nodes.get(&key) {
+            return id;
+        }
+        let id = self.push(Entry::Node(node));
+        self.nodes.insert(key, id);
+        id
+    }
+
+    /// `x^e` for an integer `e`, |e| ≤ 64: the operations of `powi` (see the module docs).
+    fn powi(&mut self, x: u32, e: i32) -> u32 {
+        let n = e.unsigned_abs();
+        if n == 0 {
+            return self.constant(1.0);
+        }
+        if n == 1 {
+            return self.node(Node::PowI(x, e));
+        }
+        let mut r: Option<u32> = None;
+        let mut square = x;
+        let mut bits = n;
+        loop {
+            if bits & 1 != 0 {
+                r = Some(match r {
+                    None => square,
+                    Some(r) => self.node(Node::Mul(r, square)),
+                });
+            }
+            bits >>= 1;
+            if bits == 0 {
+                break;
+            }
+            square = self.node(Node::Mul(square, square));
+        }
+        // `n ≥ 1`, so the lowest set bit assigned `r`.
+        let r = r.unwrap_or(x);
+        if e < 0 {
+            let one = self.constant(1.0);
+            self.node(Node::Div(one, r))
+        } else {
+            r
+        }
+    }
+
+    /// The id of `e`, a subexpression of the term `root` (named in errors).
+    fn expr(&mut self, e: &Expr, root: &Expr) -> Result<u32> {
+        Ok(match e {
+            Expr::Num(v) => self.constant(*v),
+            Expr::Var(n) => {
+                let i = self.names.iter().position(|k| k == n).ok_or_else(|| {
+                    Error::UnknownVariable {
+                        term: root.to_string(),
+                        name: n.clone(),
+                        known: self.names.join(", "),
+                    }
+                })?;
+                self.var(i as u32)
+            }
+            Expr::Neg(a) => {
+                let a = self.expr(a, root)?;
+                self.node(Node::Neg(a))
+            }
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                let (a, b) = (self.expr(a, root)?, self.expr(b, root)?);
+                self.node(match e {
+                    Expr::Add(..) => Node::Add(a, b),
+                    Expr::Sub(..) => Node::Sub(a, b),
+                    Expr::Mul(..) => Node::Mul(a, b),
+                    _ => Node::Div(a, b),
+                })
+            }
+            Expr::Pow(a, p) => {
+                let a = self.expr(a, root)?;
+                // The interpreter's rule: integer exponents up to 64 in magnitude use `powi`.
+                if p.fract() == 0.0 && p.abs() <= 64.0 {
+                    self.powi(a, *p as i32)
+                } else {
+                    self.node(Node::PowF(a, *p))
+                }
+            }
+            Expr::Call(f, a, deg) => {
+                let a = self.expr(a, root)?;
+                self.node(match (f, deg) {
+                    (Func::Sqrt, _) => Node::Sqrt(a),
+                    (Func::Cos, false) => Node::Cos(a),
+                    (Func::Cos, true) => Node::CosDeg(a),
+                    (Func::Sin, false) => Node::Sin(a),
+                    (Func::Sin, true) => Node::SinDeg(a),
+                })
+            }
+        })
+    }
+}
+
+/// How a run of nodes is evaluated: one loop of one arithmetic operation, or node by node.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Mul,
+    Add,
+    Sub,
+    Div,
+    Other,
+}
+
+impl Node {
+    fn kind(self) -> Kind {
+        match self {
+            Node::Mul(..) => Kind::Mul,
+            Node::Add(..) => Kind::Add,
+            Node::Sub(..) => Kind::Sub,
+            Node::Div(..) => Kind::Div,
+            _ => Kind::Other,
+        }
+    }
+}
+
+/// Consecutive nodes of one kind, evaluated in order by one loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Run {
+    kind: Kind,
+    /// One past the run's last node (its first is the previous run's end).
+    end: u32,
+}
+
+/// `len - 1` for a power-of-two `len`, else `usize::MAX`: `slot & index_mask(values.len())` is
+/// `slot` for every slot of a program whose values are `values` (from [`Program::with_values`]),
+/// and lets the compiler drop the bounds check when the length is a constant power of two.
+#[inline(always)]
+pub(crate) fn index_mask(len: usize) -> usize {
+    if len.is_power_of_two() {
+        len - 1
+    } else {
+        usize::MAX
+    }
+}
+
+/// The nodes of `entries` (builder id and node) in evaluation order: a topological order that
+/// makes long runs of one kind. In rounds, for each kind in turn, it takes every node of that
+/// kind whose operands are computed, again and again while there are such nodes (a product of
+/// products joins the run of products); within a batch, by operation, then creation.
+fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
+    let n = entries.len();
+    // Pending operand count and users of each entry.
+    let mut pending = vec![0u8; n];
+    let mut users: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (id, e) in entries.iter().enumerate() {
+        if let Entry::Node(node) = *e {
+            let (a, b) = node.operands();
+            for o in [Some(a), b].into_iter().flatten() {
+                if matches!(entries[o as usize], Entry::Node(_)) {
+                    pending[id] += 1;
+                    users[o as usize].push(id);
+                }
+            }
+        }
+    }
+    let node = |id: usize| match entries[id] {
+        Entry::Node(n) => Some(n),
+        _ => None,
+    };
+    let mut ready: Vec<usize> = (0..n)
+        .filter(|&id| node(id).is_some() && pending[id] == 0)
+        .collect();
+    let total = (0..n).filter(|&id| node(id).is_some()).count();
+    let mut order = Vec::with_capacity(total);
+    let kinds = [Kind::Mul, Kind::Add, Kind::Sub, Kind::Div, Kind::Other];
+    while order.len() < total {
+        for kind in kinds {
+            loop {
+                let (mut take, rest): (Vec<usize>, Vec<usize>) = ready
+                    .iter()
+                    .partition(|&&id| node(id).is_some_and(|n| n.kind() == kind));
+                if take.is_empty() {
+                    break;
+                }
+                ready = rest;
+                take.sort_by_key(|&id| (node(id).map_or(0, |n| n.key().0), id));
+                for &id in &take {
+                    for &u in &users[id] {
+                        pending[u] -= 1;
+                        if pending[u] == 0 {
+                            ready.push(u);
+                        }
+                    }
+                }
+                order.extend(take.into_iter().filter_map(|id| Some((id, node(id)?))));
+            }
+        }
+    }
+    order
+}
+
+/// Terms compiled into one hash-consed expression DAG over a value buffer (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Program {
+    /// Number of variable slots (the names compiled against): slots `0..n_vars`.
+    n_vars: usize,
+    /// The constants, in slots `n_vars..n_vars + consts.len()`.
+    consts: Vec<f64>,
+    /// The computed nodes in the slots after the constants, in a topological order that groups
+    /// nodes of one kind (see [`schedule`]).
+    nodes: Vec<Node>,
+    /// The operand slots of each node (`(a, a)` for one operand).
+    args: Vec<(u32, u32)>,
+    /// The nodes in runs of one kind, in order.
+    runs: Vec<Run>,
+    /// The slot of each term's value, in term order.
+    slots: Vec<u32>,
+}
+
+impl Program {
+    /// Compiles `exprs` (in order; any number, duplicates allowed) against `names` (the order of
+    /// the values passed to [`Self::run`]).
+    pub(crate) fn compile<'e>(
+        exprs: impl IntoIterator<Item = &'e Expr>,
+        names: &[&str],
+    ) -> Result<Program> {
+        let mut b = Builder {
+            names,
+            entries: Vec::new(),
+            vars: HashMap::new(),
+            consts: HashMap::new(),
+            nodes: HashMap::new(),
+        };
+        let roots = exprs
+            .into_iter()
+            .map(|e| b.expr(e, e))
+            .collect::<Result<Vec<u32>>>()?;
+        let n_vars = names.len();
+        if n_vars + b.entries.len() > u32::MAX as usize {
+            return Err(Error::invalid(
+                "terms",
+                format!("{} nodes", b.entries.len()),
+                "fewer than 2^32 nodes",
+            ));
+        }
+        let order = schedule(&b.entries);
+        // Final slots: variables by index, then constants in creation order, then the nodes.
+        let mut consts = Vec::new();
+        let mut slot = vec![0u32; b.entries.len()];
+        for (id, e) in b.entries.iter().enumerate() {
+            match *e {
+                Entry::Var(i) => slot[id] = i,
+                Entry::Const(v) => {
+                    slot[id] = (n_vars + consts.len()) as u32;
+                    consts.push(v);
+                }
+                Entry::Node(_) => {}
+            }
+        }
+        let base = n_vars + consts.len();
+        for (k, &(id, _)) in order.iter().enumerate() {
+            slot[id] = (base + k) as u32;
+        }
+        let nodes: Vec<Node> = order
+            .iter()
+            .map(|&(_, n)| n.map(|o| slot[o as usize]))
+            .collect();
+        let args = nodes
+            .iter()
+            .map(|n| {
+                let (x, y) = n.operands();
+                (x, y.unwrap_or(x))
+            })
+            .collect();
+        let mut runs: Vec<Run> = Vec::new();
+        for (k, n) in nodes.iter().enumerate() {
+            match runs.last_mut() {
+                Some(r) if r.kind == n.kind() => r.end += 1,
+                _ => runs.push(Run {
+                    kind: n.kind(),
+                    end: k as u32 + 1,
+                }),
+            }
+        }
+        Ok(Program {
+            n_vars,
+            consts,
+            nodes,
+            args,
+            runs,
+            slots: roots.iter().map(|&r| slot[r as usize]).collect(),
+        })
+    }
+
+    /// Length of the value buffer [`Self::run`] fills.
+    #[inline]
+    pub(crate) fn len(&self) -> usize {
+        self.n_vars + self.consts.len() + self.nodes.len()
+    }
+
+    /// Number of computed nodes (operations per evaluation).
+    #[cfg(test)]
+    pub(crate) fn n_nodes(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The slot of each term's value in the buffer, in term order.
+    #[inline]
+    pub(crate) fn slots(&self) -> &[u32] {
+        &self.slots
+    }
+
+    /// Fills `buf[..len]` (at least [`Self::len`] long, or this panics) with every node's value
+    /// at `vars`; a missing variable reads 0.
+    #[inline]
+    pub(crate) fn run(&self, vars: &[f64], buf: &mut [f64]) {
+        self.run_masked(vars, &mut buf[..self.len()], usize::MAX);
+    }
+
+    /// [`Self::run`] on all of `buf` (at least [`Self::len`] long), every slot index taken
+    /// `& mask`: the identity for the program's indices (all below `len`) when `mask` is
+    /// `usize::MAX` or `buf.len() - 1` for a power-of-two length; with a fixed-size buffer the
+    /// mask lets the compiler drop the bounds checks.
+    #[inline(always)]
+    fn run_masked(&self, vars: &[f64], buf: &mut [f64], mask: usize) {
+        debug_assert!(buf.len() >= self.len() && mask >= buf.len() - 1);
+        for (i, s) in buf[..self.n_vars].iter_mut().enumerate() {
+            *s = vars.get(i).copied().unwrap_or(0.0);
+        }
+        let base = self.n_vars + self.consts.len();
+        // A loop, not `copy_from_slice`: a handful of constants is cheaper than a `memcpy` call.
+        for (s, &c) in buf[self.n_vars..base].iter_mut().zip(&self.consts) {
+            *s = c;
+        }
+        let mut start = 0usize;
+        for run in &self.runs {
+            let end = run.end as usize;
+            let args = &self.args[start..end];
+            // Node `k` of the run goes to slot `base + k`; its operands were computed before it.
+            let slots = base + start..;
+            match run.kind {
+                Kind::Mul => {
+                    for (k, &(a, b)) in slots.zip(args) {
+                        buf[k & mask] = buf[a as usize & mask] * buf[b as usize & mask];
+                    }
+                }
+                Kind::Add => {
+                    for (k, &(a, b)) in slots.zip(args) {
+                        buf[k & mask] = buf[a as usize & mask] + buf[b as usize & mask];
+                    }
+                }
+                Kind::Sub => {
+                    for (k, &(a, b)) in slots.zip(args) {
+                        buf[k & mask] = buf[a as usize & mask] - buf[b as usize & mask];
+                    }
+                }
+                Kind::Div => {
+                    for (k, &(a, b)) in slots.zip(args) {
+                        buf[k & mask] = buf[a as usize & mask] / buf[b as usize & mask];
+                    }
+                }
+                Kind::Other => {
+                    for (k, n) in slots.zip(&self.nodes[start..end]) {
+                        let v = n.apply(|i| buf[i as usize & mask]);
+                        buf[k & mask] = v;
+                    }
+                }
+            }
+            start = end;
+        }
+    }
+
+    /// Runs the program at `vars` into a buffer on the stack (on the heap past 512 slots) and
+    /// hands the values to `f`: a slice of at least [`Self::len`] values, whose length is a power
+    /// of two for a buffer on the stack (see [`index_mask`]).
+    #[inline]
+    pub(crate) fn with_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
+        let n = self.len();
+        if n <= 32 {
+            self.on_stack::<32, R>(vars, f)
+        } else if n <= 64 {
+            self.on_stack::<64, R>(vars, f)
+        } else if n <= 128 {
+            self.on_stack::<128, R>(vars, f)
+        } else if n <= 256 {
+            self.on_stack::<256, R>(vars, f)
+        } else if n <= 512 {
+            self.on_stack::<512, R>(vars, f)
+        } else {
+            let mut buf = vec![0.0; n];
+            self.run(vars, &mut buf);
+            f(&buf)
+        }
+    }
+
+    #[inline(always)]
+    fn on_stack<const N: usize, R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
+        let mut buf = [0.0f64; N];
+        self.run_masked(vars, &mut buf, N - 1);
+        f(&buf)
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    //! The DAG against the per-term interpreter, bit for bit.
+    use super::*;
+    use crate::fitset::{EXTENDED_FITS_TOML, FitSet};
+    use crate::model::{
+        COEFFICIENTS, CoefficientModel, Coefficients, Model, ModelInputs, ModelOutputs, VARIABLES,
+    };
+    use crate::paper::Readings;
+    use crate::terms::TermList;
+    use proptest::prelude::*;
+
+    /// splitmix64: a small deterministic generator for test inputs.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+
+        /// Uniform in `[lo, hi)`.
+        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+        }
+
+        /// Mostly uniform in `[lo, hi)`; now and then a special value.
+        fn value(&mut self, lo: f64, hi: f64) -> f64 {
+            const SPECIAL: [f64; 10] = [
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                1e-310,
+                1e300,
+                -1e300,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NAN,
+            ];
+            if self.next().is_multiple_of(16) {
+                SPECIAL[(self.next() % SPECIAL.len() as u64) as usize]
+            } else {
+                self.uniform(lo, hi)
+            }
+        }
+    }
+
+    fn inputs(rng: &mut Rng) -> ModelInputs {
+        ModelInputs {
+            mach: rng.value(-1.0, 10.0),
+            alpha_deg: rng.value(-30.0, 30.0),
+            beta_deg: rng.value(-30.0, 30.0),
+            de1_deg: rng.value(-30.0, 30.0),
+            de2_deg: rng.value(-30.0, 30.0),
+            dr_deg: rng.value(-30.0, 30.0),
+            altitude_km: rng.value(0.0, 80.0),
+            phi: rng.value(-0.5, 1.5),
+        }
+    }
+
+    /// The model evaluated as before the DAG: `Σ values[k] · CompiledTerm::eval` per coefficient.
+    fn reference_eval(m: &Model, x: &ModelInputs) -> [u64; 16] {
+        let vars = x.as_array();
+        let mut v = [0.0; 12];
+        for (o, c) in v.iter_mut().zip(m.coefficients().as_array()) {
+            if c.terms.is_empty() {
+                continue;
+            }
+            let list = TermList::from_strings(&c.terms, &VARIABLES).unwrap();
+            let mut s = 0.0;
+            for (w, t) in c.values.iter().zip(list.compiled()) {
+                s += w * t.eval(&vars);
+            }
+            *o = s;
+        }
+        let o = ModelOutputs {
+            c_lift_a: v[0],
+            c_drag_a: v[1],
+            c_side: v[2],
+            c_roll: v[3],
+            c_pitch_a: v[4],
+            c_yaw: v[5],
+            c_thrust_c: v[6],
+            c_thrust_n: v[7],
+            c_lift_e: v[8],
+            c_drag_e: v[9],
+            c_pitch_e: v[10],
+            fuel_flow: v[11],
+            c_lift: v[0] + v[8],
+            c_drag: v[1] + v[9],
+            c_pitch: v[4] + v[10],
+            c_thrust: v[6] + v[7],
+        };
+        bits(&o)
+    }
+
+    fn bits(o: &ModelOutputs) -> [u64; 16] {
+        o.as_pairs().map(|(_, v)| canon(v))
+    }
+
+    /// The bits of `x`, every NaN as one: Rust leaves the sign and payload of a NaN result
+    /// unspecified (the compiler may swap the operands of `a * b` with two NaNs, and x86 returns
+    /// the first), so "bit-identical" means equal bits, or NaN for NaN.
+    fn canon(x: f64) -> u64 {
+        if x.is_nan() {
+            f64::NAN.to_bits()
+        } else {
+            x.to_bits()
+        }
+    }
+
+    /// Asserts that [`Model::eval`] gives the bits of the per-term interpreter at `n` random
+    /// points (special values included).
+    pub(crate) fn assert_bit_identical(m: &Model, what: &str, n: usize, seed: u64) {
+        let mut rng = Rng(seed);
+        for i in 0..n {
+            let x = inputs(&mut rng);
+            let want = reference_eval(m, &x);
+            let got = bits(&m.eval(&x));
+            assert_eq!(got, want, "{what}, point {i}: {x:?}");
+        }
+    }
+
+    /// A model with the terms of `set` and random values (a fit's values are arbitrary numbers).
+    fn model_of(set: &FitSet, seed: u64) -> Model {
+        let mut rng = Rng(seed);
+        let paper = Model::paper(&Readings::default());
+        let models = COEFFICIENTS.map(|name| {
+            let terms = set.get(name).unwrap().terms.clone();
+            let values = terms.iter().map(|_| rng.uniform(-2.0, 2.0)).collect();
+            CoefficientModel::new(terms, values, None)
+        });
+        Model::new(
+            "fit",
+            paper.vehicle.clone(),
+            paper.validity.clone(),
+            Coefficients::from_array(models),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn paper_models_match_the_interpreter_bit_for_bit() {
+        let mut readings = vec![Readings::default()];
+        for pair in [
+            "angles=rad",
+            "c_le=ocr",
+            "c_le=sqrt",
+            "c_me=truncated",
+            "ct_last=linear",
+            "c_side_sign=-1",
+        ] {
+            let mut r = Readings::default();
+            r.set_pair(pair).unwrap();
+            readings.push(r);
+        }
+        for (i, r) in readings.iter().enumerate() {
+            let m = Model::paper(r);
+            assert_bit_identical(&m, &format!("paper {:?}", r.to_map()), 3000, 17 + i as u64);
+        }
+    }
+
+    #[test]
+    fn fitted_models_match_the_interpreter_bit_for_bit() {
+        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
+        for seed in 0..4 {
+            assert_bit_identical(&model_of(&ext, seed), "extended fit set", 3000, 100 + seed);
+            let base = model_of(&FitSet::builtin(), seed);
+            assert_bit_identical(&base, "built-in fit set", 3000, 200 + seed);
+        }
+    }
+
+    /// Shared subexpressions are computed once: the extended set's 80 terms (about 190
+    /// operations term by term) take a few dozen nodes.
+    #[test]
+    fn the_extended_set_shares_its_subexpressions() {
+        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
+        let lists: Vec<TermList> = COEFFICIENTS
+            .iter()
+            .map(|n| TermList::from_strings(&ext.get(n).unwrap().terms, &VARIABLES).unwrap())
+            .collect();
+        let p = Program::compile(
+            lists.iter().flat_map(|l| l.terms()).map(|t| &t.expr),
+            &VARIABLES,
+        )
+        .unwrap();
+        let n_terms: usize = lists.iter().map(TermList::len).sum();
+        assert_eq!(p.slots().len(), n_terms);
+        assert!(p.n_nodes() < 60, "{} nodes: {p:?}", p.n_nodes());
+    }
+
+    #[test]
+    fn integer_powers_match_powi_bit_for_bit() {
+        let mut rng = Rng(7);
+        for e in -64i32..=64 {
+            let t = Expr::Pow(Box::new(Expr::Var("x".into())), f64::from(e));
+            let p = Program::compile([&t], &["x"]).unwrap();
+            let mut buf = vec![0.0; p.len()];
+            for i in 0..2000 {
+                let x = match i {
+                    0..=9 => [
+                        0.0,
+                        -0.0,
+                        1.0,
+                        -1.0,
+                        1e-310,
+                        -1e-310,
+                        1e300,
+                        f64::MAX,
+                        2.0,
+                        0.5,
+                    ][i],
+                    10..=13 => [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN][i - 10],
+                    _ if i % 2 == 0 => rng.uniform(-3.0, 3.0),
+                    _ => rng.uniform(-1.0, 1.0) * 10f64.powi((rng.next() % 40) as i32 - 20),
+                };
+                p.run(&[x], &mut buf);
+                let got = buf[p.slots()[0] as usize];
+                let want = x.powi(std::hint::black_box(e));
+                assert_eq!(canon(got), canon(want), "{x:e}^{e}: {got:e} vs {want:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn constants_fold_and_nodes_are_shared() {
+        let l = TermList::parse_with(
+            "2^-1*x, x^2, x^3*x^2, (x+1)*(x+1), sqrt(4)+x, cos(x_deg), cos(x_deg)^2",
+            &["x", "x_deg"],
+        )
+        .unwrap();
+        let p = Program::compile(l.terms().iter().map(|t| &t.expr), &["x", "x_deg"]).unwrap();
+        // 0.5*x, x^2 (shared with x^3), x^3, x^3*x^2, x+1, (x+1)*(x+1), 2+x, cos, cos^2.
+        assert_eq!(p.n_nodes(), 9, "{p:?}");
+        assert_eq!(p.consts, vec![2.0, 0.5, 1.0, 4.0]);
+        let vars = [1.7, 33.0];
+        let mut out = [0.0; 7];
+        l.eval_into(&vars, &mut out);
+        for (o, t) in out.iter().zip(l.compiled()) {
+            assert_eq!(canon(*o), canon(t.eval(&vars)));
+        }
+    }
+
+    proptest! {
+        /// Any term list over the term alphabet: `eval_into` and `dot` of the DAG give the
+        /// interpreter's bits (shorter `vars` included: missing values read 0).
+        #[test]
+        fn term_lists_match_the_interpreter(
+            s in "[a-z_0-9()+*/^, .E-]{0,60}",
+            a in -20.0f64..20.0,
+            b in -20.0f64..20.0,
+            w in -3.0f64..3.0,
+        ) {
+            if let Ok(l) = TermList::parse(&s) {
+                let all = [a, b, 0.5 * a - b, 3.0, -a * b, 1e-3 * b];
+                let vars: Vec<f64> = (0..l.names().len()).map(|k| all[k % all.len()]).collect();
+                for v in [&vars[..], &vars[..vars.len().saturating_sub(1)]] {
+                    let mut out = vec![0.0; l.len()];
+                    l.eval_into(v, &mut out);
+                    let mut s = 0.0;
+                    let values: Vec<f64> = (0..l.len()).map(|k| w + k as f64).collect();
+                    for ((o, t), c) in out.iter().zip(l.compiled()).zip(&values) {
+                        let r = t.eval(v);
+                        prop_assert_eq!(canon(*o), canon(r));
+                        s += c * r;
+                    }
+                    prop_assert_eq!(canon(l.dot(&values, v)), canon(s));
+                }
+            }
+        }
+    }
+}
