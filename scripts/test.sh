@@ -28,14 +28,11 @@ VPY="$PWD/.venv/bin/python"
 "$VPY" -m pip install --quiet --upgrade pip
 "$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy
 
-step "Python: build and install the wheel"
-# maturin builds the abi3 wheel in the workspace target dir (reusing the release dependencies of
-# the CLI build above); `pip install ./crates/python` (PEP 517, maturin backend) builds the same
-# wheel in an isolated environment and works too, only slower.
-rm -rf target/wheels
-"$PWD/.venv/bin/maturin" build --release -m crates/python/Cargo.toml --out target/wheels
-WHEEL=$(ls target/wheels/ahv-*.whl | head -n 1)
-"$VPY" -m pip install --quiet --force-reinstall --no-deps "$WHEEL"
+step "Python: pip install ./crates/python (PEP 517, maturin backend)"
+# The way a user installs it. pip builds the abi3 wheel through maturin in an isolated build
+# environment; CARGO_TARGET_DIR points the build at the workspace target so the release
+# dependencies of the CLI build above are reused.
+CARGO_TARGET_DIR="$PWD/target" "$VPY" -m pip install --quiet --force-reinstall --no-deps ./crates/python
 
 step "Python: pytest"
 "$VPY" -m pytest -q crates/python/tests

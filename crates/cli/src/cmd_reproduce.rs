@@ -780,10 +780,7 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          each coefficient and shows where the residuals lie. No terms were added to chase RE.\n",
         x.engine_points
             .iter()
-            .map(|(m, p)| format!(
-                "Ma {m}: {} N",
-                fmt(num(p, "thrust_uninstalled_n"), 1)
-            ))
+            .map(|(m, p)| format!("Ma {m}: {} N", fmt(num(p, "thrust_uninstalled_n"), 1)))
             .collect::<Vec<_>>()
             .join(", "),
         x.engine_points
