@@ -121,7 +121,7 @@ impl AeroConfig {
 }
 
 /// The pressure laws of an [`AeroConfig`]: per-Mach constants from
-/// [`MachConstants::new`], per-panel Cp from [`pressure_coefficient_sin`].
+/// [`MachConstants::new`], per-panel Cp from [`pressure_coefficient_sin`](crate::methods::pressure_coefficient_sin).
 #[derive(Clone, Debug)]
 pub struct MethodLaws {
     config: AeroConfig,

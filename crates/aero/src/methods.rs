@@ -38,8 +38,12 @@
 //! square-root behaviour in s (s → ±1, shock detachment) are tabulated in √|s − s_end| instead,
 //! so the tables agree with the direct formulas ([`cp_direct`]) to 1e-5 relative (tested).
 //! A panel evaluation is then a few compares, at most one `sqrt`, and one cubic; no allocation.
-//! Only Dahlem–Buck below 2.265° (where Cp ∝ δ^0.48) and the rarely used Van Dyke forms
-//! evaluate transcendental functions per panel.
+//! Dahlem–Buck below 2.265° (where Cp ∝ δ^{2+n} ≈ δ^0.48) and the slender-cone branch of the
+//! HABP cone (Cp ∝ δ² ln δ) use the exponent-split [`PowTable`] / [`ahv_gas::table::LnTable`]
+//! and a series, not `powf`/`ln` (tested to 1e−10 relative against the direct forms); only the
+//! rarely used Van Dyke and ACM forms evaluate transcendental functions per panel. The panel
+//! loop ([`MethodLaws`](crate::MethodLaws)) runs with the common method pairs as constants.
+//! Measured: 7.1e7 panel evaluations/s per core with the paper's mix (README, `cargo bench`).
 //!
 //! **Dahlem–Buck pitfall** (§4.1): Tudat codes the bracket as (1 + sin(4δ^{0.75})), a misreading
 //! of (sin 4δ)^{−3/4}; this module follows HABP/PDAS (tested: 0.08127 at M 6, 10°, not Tudat's
