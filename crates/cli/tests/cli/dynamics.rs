@@ -143,6 +143,73 @@ fn corridor_csv_checks_and_thread_parity() {
 }
 
 #[test]
+fn corridor_with_the_scramjet_operability() {
+    // `--engine default` on the paper's model: where its trim needs more δT than the default
+    // scramjet takes before choking, Eq. 48 fails (`speed`); elsewhere the rows are unchanged.
+    // `engine_operable` is empty exactly where there is no trim.
+    let d = tmp();
+    let m = paper_model(d.path());
+    let run = |engine: bool, name: &str| {
+        let out = d.path().join(name);
+        let mut args = vec![
+            "corridor",
+            "--model",
+            &m,
+            "--speed-m-s",
+            "1700:1900:100",
+            "--altitude-km",
+            "23:26:1",
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ];
+        if engine {
+            args.extend(["--engine", "default"]);
+        }
+        ahv_json(&args);
+        std::fs::read_to_string(out).unwrap()
+    };
+    let (plain, with) = (run(false, "p.csv"), run(true, "e.csv"));
+    let header: Vec<&str> = with.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.last(), Some(&"engine_operable"));
+    let (mut runs, mut stops) = (0, 0);
+    for (a, b) in plain.lines().zip(with.lines()).skip(1) {
+        let (fa, fb): (Vec<&str>, Vec<&str>) = (a.split(',').collect(), b.split(',').collect());
+        assert_eq!(fa[..10], fb[..10], "same trims");
+        assert_eq!(fa.last(), Some(&""), "no engine, no column value");
+        let trimmed = !fb[4].is_empty();
+        match *fb.last().unwrap() {
+            "true" => {
+                runs += 1;
+                assert_eq!(fa[..fa.len() - 1], fb[..fb.len() - 1], "{b}");
+            }
+            "false" => {
+                stops += 1;
+                assert!(trimmed);
+                assert_eq!(
+                    (fb[14], fb[17]),
+                    ("false", "false"),
+                    "eq48_speed, inside: {b}"
+                );
+                assert!(fb[18].split(';').any(|v| v == "speed"), "{b}");
+            }
+            other => assert!(other.is_empty() && !trimmed, "{b}"),
+        }
+    }
+    assert!(runs + stops > 0);
+    let bad = ahv(&[
+        "corridor",
+        "--model",
+        &m,
+        "--out",
+        "x.csv",
+        "--engine",
+        "/no/such/file.toml",
+    ]);
+    assert_ne!(bad.status.code(), Some(0));
+}
+
+#[test]
 fn linearize_json() {
     let d = tmp();
     let m = paper_model(d.path());
