@@ -12,9 +12,11 @@
 //! | [`fit`] | `ahv-fit` | term-structured least squares, model files |
 //! | [`dynamics`] | `ahv-dynamics` | 6-DOF, trim, corridor, linearization, MCAP |
 //!
-//! [`config`] holds the whole-file configuration (one TOML document, a section per crate).
+//! [`config`] holds the whole-file configuration (one TOML document, a section per crate);
+//! [`operability`] joins the scramjet to the corridor (Eq. 48).
 
 pub mod config;
+pub mod operability;
 
 pub use ahv_aero as aero;
 pub use ahv_dynamics as dynamics;

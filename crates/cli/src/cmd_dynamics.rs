@@ -294,23 +294,6 @@ fn cell_csv(c: &CorridorCell) -> String {
     f.join(",")
 }
 
-/// The scramjet model as the corridor's engine-operability test.
-struct Scramjet(ahv::scramjet::Engine);
-
-impl EngineOperability for Scramjet {
-    fn operable(&self, mach: f64, alpha_rad: f64, altitude_m: f64, phi: f64) -> bool {
-        let s = ahv::scramjet::FlightState {
-            mach,
-            alpha_rad,
-            beta_rad: 0.0,
-            altitude_m,
-            phi,
-        };
-        // Bad input cannot occur at a trimmed state; if it did, the engine does not run.
-        self.0.is_operable(&s).is_ok_and(|o| o.operable)
-    }
-}
-
 /// CSV header of `ahv corridor`.
 const CORRIDOR_HEADER: &str = "speed_m_s,altitude_km,mach,status,alpha_deg,de_deg,phi,dynamic_pressure_pa,heating_w_m2,residual,\
 equilibrium,eq44_45_elevator,eq46_throttle,eq47_alpha,eq48_speed,eq49_dynamic_pressure,eq50_heating,inside,violated,\
@@ -339,9 +322,9 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
     };
     let engine = match a.engine.as_deref() {
         None => None,
-        Some(e) => Some(Scramjet(crate::cmd_engine::load_engine_file(
-            (e != "default").then(|| std::path::Path::new(e)),
-        )?)),
+        Some(e) => Some(ahv::operability::ScramjetOperability(
+            crate::cmd_engine::load_engine_file((e != "default").then(|| std::path::Path::new(e)))?,
+        )),
     };
     let engine_dyn = engine.as_ref().map(|e| e as &dyn EngineOperability);
     let pool = thread_pool(a.threads)?;

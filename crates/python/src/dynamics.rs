@@ -6,7 +6,9 @@
 
 use crate::errors::{AhvError, InputError};
 use crate::fit::PyModel;
-use ahv::dynamics::corridor::{CorridorOptions, corridor as corridor_grid, corridor_point};
+use ahv::dynamics::corridor::{
+    CorridorOptions, EngineOperability, corridor_point_with, corridor_with,
+};
 use ahv::dynamics::eom::{Controls, State, Vehicle6Dof, VehicleOptions};
 use ahv::dynamics::linearize::linearize as lin;
 use ahv::dynamics::lqr::{LqrController, LqrWeights};
@@ -133,26 +135,53 @@ fn trim(
 }
 
 /// Flight corridor of `model` (as for `trim`) on a grid: a list of rows (speed outermost; the
-/// trim keys, `None` where a point has no trim, plus `inside` and `violated`) and `checks` for
-/// the `check` points `(speed_m_s, altitude_km)`.
+/// trim keys, `None` where a point has no trim, plus `inside`, `violated` and
+/// `engine_operable`) and `checks` for the `check` points `(speed_m_s, altitude_km)`. `engine`:
+/// `None` (Eq. 48 is the model's Mach range), `True` (also require the default vehicle's
+/// scramjet to run at each trim) or a vehicle TOML text (its scramjet), as
+/// `ahv corridor --engine default|FILE`.
 #[pyfunction]
-#[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new()))]
+#[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new(), engine=None))]
 fn corridor(
     py: Python<'_>,
     model: &Bound<'_, PyAny>,
     speeds_m_s: Vec<f64>,
     altitudes_km: Vec<f64>,
     check: Vec<(f64, f64)>,
+    engine: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let (m, veh) = load(model, None, false)?;
+    // `engine`: None (Eq. 48 is the model's Mach range), True (the default vehicle's scramjet)
+    // or a vehicle TOML text (its scramjet), as `ahv corridor --engine default|FILE`.
+    let engine = match engine {
+        None => None,
+        Some(e) if e.is_instance_of::<pyo3::types::PyBool>() => {
+            if e.extract::<bool>()? {
+                Some(crate::engine::engine_of(None)?)
+            } else {
+                None
+            }
+        }
+        Some(e) => match e.extract::<String>() {
+            Ok(text) => Some(crate::engine::engine_of(Some(&text))?),
+            Err(_) => {
+                return Err(InputError::new_err(format!(
+                    "engine: expected None, True or a vehicle TOML text, got {}",
+                    e.get_type().name()?
+                )));
+            }
+        },
+    };
+    let op = engine.map(ahv::operability::ScramjetOperability);
+    let op_dyn = op.as_ref().map(|e| e as &dyn EngineOperability);
     let alts: Vec<f64> = altitudes_km.iter().map(|h| h * 1000.0).collect();
     let opts = CorridorOptions::default();
     let (cells, checks) = py
         .detach(|| -> ahv::dynamics::Result<_> {
-            let cells = corridor_grid(&veh, &m, &speeds_m_s, &alts, &opts)?;
+            let cells = corridor_with(&veh, &m, &speeds_m_s, &alts, &opts, op_dyn)?;
             let checks = check
                 .iter()
-                .map(|&(v, h)| corridor_point(&veh, &m, v, h * 1000.0, &opts))
+                .map(|&(v, h)| corridor_point_with(&veh, &m, v, h * 1000.0, &opts, op_dyn))
                 .collect::<Result<Vec<_>, _>>()?;
             Ok((cells, checks))
         })
@@ -161,6 +190,7 @@ fn corridor(
         let mut v = trim_value(&c.trim);
         v["inside"] = serde_json::json!(c.inside);
         v["violated"] = serde_json::json!(c.violated());
+        v["engine_operable"] = serde_json::json!(c.engine_operable);
         v
     };
     to_py(

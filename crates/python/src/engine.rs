@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// The engine of a vehicle TOML text (`None`: the default vehicle).
-fn engine_of(vehicle: Option<&str>) -> PyResult<Engine> {
+pub(crate) fn engine_of(vehicle: Option<&str>) -> PyResult<Engine> {
     let cfg = match vehicle {
         None => ahv::config::Config::default(),
         Some(text) => ahv::config::Config::from_toml_str(text).map_err(config_error)?,

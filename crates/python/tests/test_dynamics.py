@@ -1,6 +1,7 @@
 """Dynamics from Python: US76 against `ambiance`, trim and linearization against the CLI and the
 reference values, MCAP read back with the `mcap` package, a Python controller in closed loop."""
 
+import csv
 import json
 import math
 import pathlib
@@ -99,6 +100,29 @@ def test_corridor_checks(model):
                      check=[(1788.2, 24.4), (1963.8, 30.5)])
     assert [r["inside"] for r in c["rows"]] == [True, True, False]
     assert [x["inside"] for x in c["checks"]] == [True, False]
+
+
+def test_corridor_engine_equals_cli(model, tmp_path):
+    # engine=True is `ahv corridor --engine default`: the same cells inside, the same
+    # `engine_operable` (CSV: true/false/empty), and `speed` violated where the engine stops.
+    speeds, alts = [1700.0, 1800.0, 1900.0], [23.0, 24.0, 25.0, 26.0]
+    c = ahv.corridor(model, speeds_m_s=speeds, altitudes_km=alts, engine=True)
+    out = tmp_path / "c.csv"
+    run_ahv("corridor", "--model", model, "--speed-m-s", "1700:1900:100", "--altitude-km",
+            "23:26:1", "--out", str(out), "--engine", "default")
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) == len(c["rows"]) == 12
+    word = {True: "true", False: "false", None: ""}
+    for py, cl in zip(c["rows"], rows):
+        assert word[py["inside"]] == cl["inside"]
+        assert word[py["engine_operable"]] == cl["engine_operable"]
+        assert ";".join(py["violated"]) == cl["violated"]
+        if py["engine_operable"] is False:
+            assert "speed" in py["violated"]
+    plain = ahv.corridor(model, speeds_m_s=speeds, altitudes_km=alts)
+    assert all(r["engine_operable"] is None for r in plain["rows"])
+    with pytest.raises(ahv.InputError, match="engine"):
+        ahv.corridor(model, speeds_m_s=speeds, altitudes_km=alts, engine=3)
 
 
 def test_simulate_mcap_reads_back(model, tmp_path):

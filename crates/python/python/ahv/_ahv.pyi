@@ -167,6 +167,7 @@ def corridor(
     speeds_m_s: list[float],
     altitudes_km: list[float],
     check: list[tuple[float, float]] = ...,
+    engine: bool | str | None = None,
 ) -> dict[str, Any]: ...
 def linearize(
     model: Model | str | PathLike[str],
