@@ -450,7 +450,7 @@ impl ModelOutputs {
         "c_thrust",
     ];
 
-    fn from_twelve(v: [f64; 12]) -> ModelOutputs {
+    pub(crate) fn from_twelve(v: [f64; 12]) -> ModelOutputs {
         ModelOutputs {
             c_lift_a: v[0],
             c_drag_a: v[1],

@@ -662,24 +662,7 @@ pub(crate) mod tests {
             }
             *o = s;
         }
-        let o = ModelOutputs {
-            c_lift_a: v[0],
-            c_drag_a: v[1],
-            c_side: v[2],
-            c_roll: v[3],
-            c_pitch_a: v[4],
-            c_yaw: v[5],
-            c_thrust_c: v[6],
-            c_thrust_n: v[7],
-            c_lift_e: v[8],
-            c_drag_e: v[9],
-            c_pitch_e: v[10],
-            fuel_flow: v[11],
-            c_lift: v[0] + v[8],
-            c_drag: v[1] + v[9],
-            c_pitch: v[4] + v[10],
-            c_thrust: v[6] + v[7],
-        };
+        let o = ModelOutputs::from_twelve(v);
         bits(&o)
     }
 
