@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::kernel::{GroupSums, PanelSet};
-use crate::methods::{MachConstants, Method, cp_sin_inlined};
+use crate::methods::{MachConstants, Method, pressure_coefficient_sin};
 use crate::sweep::{PartKind, PressureLaws};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -121,7 +121,7 @@ impl AeroConfig {
 }
 
 /// The pressure laws of an [`AeroConfig`]: per-Mach constants from
-/// [`MachConstants::new`], per-panel Cp from [`pressure_coefficient_sin`](crate::methods::pressure_coefficient_sin).
+/// [`MachConstants::new`], per-panel Cp from [`pressure_coefficient_sin`].
 #[derive(Clone, Debug)]
 pub struct MethodLaws {
     config: AeroConfig,
@@ -184,11 +184,11 @@ impl PressureLaws for MethodLaws {
                     g,
                     v,
                     move |s| {
-                        let p = cp_sin_inlined($w, s, k);
+                        let p = pressure_coefficient_sin($w, s, k);
                         (p.cp, p.fallback)
                     },
                     move |s| {
-                        let p = cp_sin_inlined($l, s, k);
+                        let p = pressure_coefficient_sin($l, s, k);
                         (p.cp, p.fallback)
                     },
                 )

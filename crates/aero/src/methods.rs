@@ -569,15 +569,11 @@ pub fn pressure_coefficient(method: Method, delta_rad: f64, k: &MachConstants) -
 
 /// Pressure coefficient of `method` from s = sin δ (the panel loop's n̂_out · v̂), using the
 /// per-Mach tables. `sin_delta` outside [−1, 1] is clamped; NaN gives Cp = 0.
-#[inline]
-pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
-    cp_sin_inlined(method, sin_delta, k)
-}
-
-/// [`pressure_coefficient_sin`], always inlined: the panel loop calls it with a constant
-/// `method` so that the method dispatch folds away (see `MethodLaws::integrate`).
+///
+/// Always inlined: the panel loop calls it with a constant `method` so that the method dispatch
+/// folds away (see `MethodLaws::integrate`).
 #[inline(always)]
-pub(crate) fn cp_sin_inlined(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
+pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
     let s = sin_delta.clamp(-1.0, 1.0);
     let m = k.mach;
     let g = k.gamma;

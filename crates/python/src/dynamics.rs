@@ -94,6 +94,34 @@ fn trim_value(t: &TrimResult) -> serde_json::Value {
     })
 }
 
+/// The level, wings-level trim with the default options at `speed_m_s`, `altitude_km`.
+fn trim_at(
+    veh: &Vehicle6Dof,
+    m: &Model,
+    speed_m_s: f64,
+    altitude_km: f64,
+) -> ahv::dynamics::Result<TrimResult> {
+    trim_point(
+        veh,
+        m,
+        speed_m_s,
+        altitude_km * 1000.0,
+        &TrimOptions::default(),
+    )
+}
+
+/// [`trim_at`] with the GIL released, errors mapped to Python exceptions.
+fn level_trim(
+    py: Python<'_>,
+    veh: &Vehicle6Dof,
+    m: &Model,
+    speed_m_s: f64,
+    altitude_km: f64,
+) -> PyResult<TrimResult> {
+    py.detach(|| trim_at(veh, m, speed_m_s, altitude_km))
+        .map_err(dynamics_error)
+}
+
 /// US Standard Atmosphere 1976 at a geometric altitude [km] (0 to 86).
 #[pyfunction]
 fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
@@ -120,17 +148,7 @@ fn trim(
     allow_nonphysical_inertia: bool,
 ) -> PyResult<Py<PyAny>> {
     let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
-    let t = py
-        .detach(|| {
-            trim_point(
-                &veh,
-                &m,
-                speed_m_s,
-                altitude_km * 1000.0,
-                &TrimOptions::default(),
-            )
-        })
-        .map_err(dynamics_error)?;
+    let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
     to_py(py, &trim_value(&t))
 }
 
@@ -218,13 +236,7 @@ fn linearize(
     let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
     let (t, l) = py
         .detach(|| -> ahv::dynamics::Result<_> {
-            let t = trim_point(
-                &veh,
-                &m,
-                speed_m_s,
-                altitude_km * 1000.0,
-                &TrimOptions::default(),
-            )?;
+            let t = trim_at(&veh, &m, speed_m_s, altitude_km)?;
             match (t.state, t.controls) {
                 (Some(x), Some(u)) => Ok((t.clone(), Some(lin(&veh, &m, &x, &u)?))),
                 _ => Ok((t, None)),
@@ -277,17 +289,7 @@ fn simulate(
     rate_hz: f64,
 ) -> PyResult<Py<PyAny>> {
     let (m, veh) = load(model, None, false)?;
-    let t = py
-        .detach(|| {
-            trim_point(
-                &veh,
-                &m,
-                speed_m_s,
-                altitude_km * 1000.0,
-                &TrimOptions::default(),
-            )
-        })
-        .map_err(dynamics_error)?;
+    let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
     let (Some(x0), Some(u0)) = (t.state, t.controls) else {
         return Err(AhvError::new_err(format!(
             "no equilibrium to start from: trim status {}",
