@@ -6,7 +6,7 @@ use crate::util::{
     thread_pool,
 };
 use ahv::scramjet::{Engine, EngineStatus, FlightState, SweepAxes, SweepRow};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
@@ -142,8 +142,9 @@ pub(crate) fn load_engine_file(path: Option<&std::path::Path>) -> Result<Engine>
     let config = match path {
         None => ahv::config::Config::default(),
         Some(path) => {
+            // A file that cannot be read is bad input (exit 2), as for `--model` and `--mesh`.
             let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading {}", path.display()))?;
+                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
             ahv::config::Config::from_toml_str(&text)
                 .map_err(|e| input_error(format!("{}: {e}", path.display())))?
         }

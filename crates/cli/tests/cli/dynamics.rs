@@ -206,7 +206,12 @@ fn corridor_with_the_scramjet_operability() {
         "--engine",
         "/no/such/file.toml",
     ]);
-    assert_ne!(bad.status.code(), Some(0));
+    assert_eq!(
+        bad.status.code(),
+        Some(2),
+        "an unreadable vehicle file is bad input"
+    );
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("/no/such/file.toml"));
 }
 
 #[test]
