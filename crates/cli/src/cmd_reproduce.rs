@@ -53,6 +53,84 @@ const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)]
 /// equivalence ratio at Mach 5 (≈ 0.29), so that the three compare at the same δT.
 const ENGINE_POINT_PHI: &str = "0.25";
 
+/// δT axis of the report's fixed-δT Mach-trend table (Mach 5, 6, 7 at α 0, 30 km).
+const TREND_PHI: &str = "0.05,0.1,0.15,0.25";
+
+/// A3/A2 of the diverging-combustor variant in the Mach-trend table.
+const DIVERGING_AREA_RATIO: f64 = 1.6;
+
+/// The user's configuration (or the default one) with a diverging Shapiro combustor, as TOML.
+fn diverging_config(user: Option<&Path>) -> Result<String> {
+    let mut table = match user {
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("reading --config {}", p.display()))?;
+            text.parse::<toml::Table>()
+                .map_err(|e| input_error(format!("--config {}: {e}", p.display())))?
+        }
+        None => toml::Table::new(),
+    };
+    let engine = table
+        .entry("engine")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let Some(engine) = engine.as_table_mut() else {
+        return Err(input_error("--config: [engine] is not a table".to_string()));
+    };
+    engine.insert("combustor".into(), toml::Value::String("shapiro".into()));
+    engine.insert(
+        "combustor_area_ratio".into(),
+        toml::Value::Float(DIVERGING_AREA_RATIO),
+    );
+    Ok(format!(
+        "# `ahv reproduce`: the vehicle with a diverging combustor (Shapiro, A3/A2 = \
+         {DIVERGING_AREA_RATIO}), for the fixed-δT Mach trend of the report.\n{}",
+        toml::to_string(&table).context("writing the diverging-combustor config")?
+    ))
+}
+
+/// One row of a Mach-trend sweep: (Mach, δT, status, T_c N, afterbody share).
+type TrendRow = (f64, f64, String, Option<f64>, Option<f64>);
+
+/// Reads the Mach-trend sweep written by `ahv engine sweep`.
+fn read_engine_trend(path: &Path) -> Result<Vec<TrendRow>> {
+    let mut rd =
+        csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
+    let head = rd.headers()?.clone();
+    let col = |name: &str| {
+        head.iter()
+            .position(|h| h == name)
+            .with_context(|| format!("{}: no column {name}", path.display()))
+    };
+    let (im, ip, is, itc, ita, it) = (
+        col("mach")?,
+        col("phi")?,
+        col("status")?,
+        col("thrust_uninstalled_n")?,
+        col("thrust_afterbody_n")?,
+        col("thrust_n")?,
+    );
+    let mut rows = Vec::new();
+    for rec in rd.records() {
+        let rec = rec?;
+        let f = |i: usize| rec.get(i).and_then(|v| v.parse::<f64>().ok());
+        let share = match (f(ita), f(it)) {
+            (Some(a), Some(t)) if t.abs() > 0.0 => Some(a / t),
+            _ => None,
+        };
+        let (Some(mach), Some(phi)) = (f(im), f(ip)) else {
+            bail!("{}: a row without mach or phi", path.display());
+        };
+        rows.push((
+            mach,
+            phi,
+            rec.get(is).unwrap_or("").to_string(),
+            f(itc),
+            share,
+        ));
+    }
+    Ok(rows)
+}
+
 struct Step {
     name: String,
     secs: f64,
@@ -162,7 +240,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
         config,
         threads,
         steps: Vec::new(),
-        pb: progress_bar(24, "reproduce"),
+        pb: progress_bar(26, "reproduce"),
     };
     let cfg = r.config.clone();
     let thr = r.threads.clone();
@@ -276,6 +354,45 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
             &cfg,
         );
         engine_points.push((mach, r.json(&format!("engine point Ma {mach}"), &args)?));
+    }
+    // The paper's fixed-δT Mach trend of the uninstalled thrust, for this engine and for the
+    // same engine with a diverging (Shapiro, A3/A2 = DIVERGING_AREA_RATIO) combustor.
+    let diverging_cfg = a.out.join("engine_diverging.toml");
+    atomic_write(
+        &diverging_cfg,
+        diverging_config(a.config.as_deref())?.as_bytes(),
+    )?;
+    let diverging = vec![s("--config"), diverging_cfg.to_string_lossy().into_owned()];
+    let mut engine_trend = Vec::new();
+    for (label, file, cfg) in [
+        ("this engine", "engine_trend.csv", &cfg),
+        (
+            "diverging combustor",
+            "engine_trend_diverging.csv",
+            &diverging,
+        ),
+    ] {
+        let path = r.path(file);
+        let mut args = with(
+            &[
+                "engine",
+                "sweep",
+                "--mach",
+                "5,6,7",
+                "--alpha",
+                "0",
+                "--altitude-km",
+                "30",
+                "--phi",
+                TREND_PHI,
+                "--out",
+                &path,
+            ],
+            cfg,
+        );
+        args.extend(thr.iter().cloned());
+        r.run(&format!("engine trend, {label}"), &args)?;
+        engine_trend.push((label, file, read_engine_trend(Path::new(&path))?));
     }
 
     // 4. The twelve fits (Table 5).
@@ -440,6 +557,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<()> {
         aero_sidecar: &aero_sidecar,
         aero_plot: &aero_plot,
         engine_points: &engine_points,
+        engine_trend: &engine_trend,
         fit: &fit,
         runs: &runs,
         steps: &r.steps,
@@ -461,6 +579,7 @@ struct ReportInputs<'a> {
     aero_sidecar: &'a Value,
     aero_plot: &'a Value,
     engine_points: &'a [(&'a str, Value)],
+    engine_trend: &'a [(&'a str, &'a str, Vec<TrendRow>)],
     fit: &'a Value,
     runs: &'a [ModelRun],
     steps: &'a [Step],
@@ -594,6 +713,8 @@ fn render_report(x: &ReportInputs<'_>) -> String {
             fmt(num(p, "isp_s"), 0),
         );
     }
+
+    engine_trend_table(w, x.engine_trend);
 
     // Fits.
     let _ = writeln!(
@@ -766,23 +887,20 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          Table 1: they are the documented choices of the default configuration (`ahv config default`).\n\
          - The scramjet is a perfect-gas model (constant c_p, γ); it overstates the temperature rise \
          at φ = 1 against equilibrium chemistry (see the scramjet crate documentation).\n\
-         - Uninstalled thrust at a fixed δT does not rise with Mach here (the operating points \
-         above: {}), where the paper says it rises at a falling rate. With the Table 1 cowl lip \
-         the inlet captures (nearly) its whole stream tube over Mach 5–7 (capture ratio {}), so \
-         the air mass flow grows like V while the velocity gain per unit mass from a fixed heat \
-         release falls like 1/V: \
-         their product is flat, and inlet and Rayleigh losses tilt it slightly down. At a fixed \
-         fraction of each Mach's choking δT it does rise (tested in the scramjet crate); the paper's \
-         rising trend would need a capture that still grows with Mach, i.e. spillage up to Mach 7.\n\
+         - Uninstalled thrust at a fixed δT (the Mach-trend table in the scramjet section): \
+         with Table 1's constant-area channel it rises with Mach at low δT ({}) but not at \
+         δT 0.25 ({}), where the paper says it rises at a falling rate. The Rayleigh burner's \
+         pressure rise is convex in the relative heat release ΔTt/Tt2, and at fixed δT that \
+         falls like 1/Tt∞ with Mach, faster than the captured air grows (capture ratio {}). A diverging combustor rises with Mach at every δT of the table, but \
+         then the expansion happens inside the engine and the afterbody gives well under the \
+         paper's 60–80 % of the thrust: in this quasi-1-D model the paper's two statements pull \
+         against each other, and the default keeps Table 1's geometry (and the afterbody share).\n\
          - Several own fits have a larger RE than Table 5 (table above): the term structures are \
          the paper's Eqs. 2–13 (plus the β² and δr² terms named above), fitted to this toolchain's \
          database over the whole Table 3 grid; [fit.md](fit.md) plots predicted against data for \
          each coefficient and shows where the residuals lie. No terms were added to chase RE.\n",
-        x.engine_points
-            .iter()
-            .map(|(m, p)| format!("Ma {m}: {} N", fmt(num(p, "thrust_uninstalled_n"), 1)))
-            .collect::<Vec<_>>()
-            .join(", "),
+        trend_words(x.engine_trend, |phi| phi <= 0.1),
+        trend_words(x.engine_trend, |phi| phi == 0.25),
         x.engine_points
             .iter()
             .map(|(m, p)| format!("{} at Ma {m}", fmt(num(p, "capture_ratio"), 3)))
@@ -795,6 +913,83 @@ fn render_report(x: &ReportInputs<'_>) -> String {
     }
     let _ = writeln!(w, "| **total** | **{:.2}** |", x.total_secs);
     md
+}
+
+/// "δT 0.05: rises, δT 0.1: rises" for this engine's trend rows whose δT passes `pick`.
+fn trend_words(trend: &[(&str, &str, Vec<TrendRow>)], pick: impl Fn(f64) -> bool) -> String {
+    let Some((_, _, rows)) = trend.first() else {
+        return "–".to_string();
+    };
+    let mut phis: Vec<f64> = rows.iter().map(|r| r.1).filter(|&p| pick(p)).collect();
+    phis.sort_by(f64::total_cmp);
+    phis.dedup();
+    phis.iter()
+        .map(|&phi| {
+            let tc: Vec<Option<f64>> = rows.iter().filter(|r| r.1 == phi).map(|r| r.3).collect();
+            let n: Vec<String> = tc.iter().map(|v| fmt(*v, 1)).collect();
+            format!("δT {phi}: {} N, {}", n.join(" / "), trend_word(&tc))
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// The fixed-δT Mach trend of T_c, "rises" / "falls" / "mixed" over Mach 5, 6, 7.
+fn trend_word(tc: &[Option<f64>]) -> &'static str {
+    let v: Option<Vec<f64>> = tc.iter().copied().collect();
+    match v {
+        Some(v) if v.windows(2).all(|w| w[1] > w[0]) => "rises",
+        Some(v) if v.windows(2).all(|w| w[1] < w[0]) => "falls",
+        Some(_) => "mixed",
+        None => "–",
+    }
+}
+
+/// The table of uninstalled thrust at fixed δT against Mach, for this engine and the
+/// diverging-combustor variant, with the afterbody shares.
+fn engine_trend_table(w: &mut String, trend: &[(&str, &str, Vec<TrendRow>)]) {
+    let _ = writeln!(
+        w,
+        "\nUninstalled thrust T_c at fixed δT against Mach (α 0, 30 km; the paper: it rises with \
+         Mach at a falling rate), for this engine and for the same engine with a diverging \
+         combustor (Shapiro, A3/A2 = {DIVERGING_AREA_RATIO}, [engine_diverging.toml](engine_diverging.toml)):\n"
+    );
+    let mut head = String::from("| δT |");
+    let mut rule = String::from("|---|");
+    for (label, file, _) in trend {
+        let _ = write!(
+            head,
+            " [{label}]({file}) T_c N, Ma 5 / 6 / 7 | trend | afterbody share Ma 5 / 6 / 7 |"
+        );
+        rule.push_str("---|---|---|");
+    }
+    let _ = writeln!(w, "{head}\n{rule}");
+    let Some((_, _, first)) = trend.first() else {
+        return;
+    };
+    let mut phis: Vec<f64> = first.iter().map(|r| r.1).collect();
+    phis.sort_by(f64::total_cmp);
+    phis.dedup();
+    for phi in phis {
+        let mut line = format!("| {phi} |");
+        for (_, _, rows) in trend {
+            let at: Vec<&TrendRow> = rows.iter().filter(|r| r.1 == phi).collect();
+            let tc: Vec<Option<f64>> = at.iter().map(|r| r.3).collect();
+            let show = |v: &TrendRow, x: Option<f64>, d: usize, scale: f64| match x {
+                Some(x) => format!("{:.d$}", x * scale),
+                None => v.2.clone(),
+            };
+            let tcs: Vec<String> = at.iter().map(|r| show(r, r.3, 1, 1.0)).collect();
+            let shares: Vec<String> = at.iter().map(|r| show(r, r.4, 0, 100.0)).collect();
+            let _ = write!(
+                line,
+                " {} | {} | {} % |",
+                tcs.join(" / "),
+                trend_word(&tc),
+                shares.join(" / ")
+            );
+        }
+        let _ = writeln!(w, "{line}");
+    }
 }
 
 /// Re-runs the gas-dynamics reference vectors (`ahv::gas::cases`) and tabulates, per relation,
@@ -840,4 +1035,33 @@ fn verification_section(w: &mut String) {
         let _ = writeln!(w, "| {rel} | {n} | {ok} | {worst:.2e} | {tol:.0e} |");
     }
     let _ = writeln!(w);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diverging_config_keeps_the_users_file_and_sets_the_combustor() {
+        let default: toml::Table = diverging_config(None).unwrap().parse().unwrap();
+        let e = default["engine"].as_table().unwrap();
+        assert_eq!(e["combustor"].as_str(), Some("shapiro"));
+        assert_eq!(
+            e["combustor_area_ratio"].as_float(),
+            Some(DIVERGING_AREA_RATIO)
+        );
+        let dir = tempfile::tempdir().unwrap();
+        let user = dir.path().join("v.toml");
+        std::fs::write(
+            &user,
+            "[vehicle]\nl_body_m = 4.5\n[engine]\nfuel = \"hydrocarbon\"\n",
+        )
+        .unwrap();
+        let t: toml::Table = diverging_config(Some(&user)).unwrap().parse().unwrap();
+        assert_eq!(t["vehicle"]["l_body_m"].as_float(), Some(4.5));
+        assert_eq!(t["engine"]["fuel"].as_str(), Some("hydrocarbon"));
+        assert_eq!(t["engine"]["combustor"].as_str(), Some("shapiro"));
+        std::fs::write(&user, "engine = 3\n").unwrap();
+        assert!(diverging_config(Some(&user)).is_err());
+    }
 }

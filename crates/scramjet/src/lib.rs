@@ -85,6 +85,16 @@
 //! lip is flagged, not resolved; no dual-mode (subsonic) combustion; the Prandtl–Meyer
 //! afterbody pressure is uniform; the thrust line is fixed at the combustor mid-height.
 //!
+//! **The fixed-δT Mach trend** (the paper, §4.3 conclusion 3: T_c rises with Mach at a falling
+//! rate). With Table 1's constant-area channel T_c rises over Mach 5–7 at δT ≤ 0.1 (tested at
+//! 25–35 km, α 0 and 4°), is flat near 0.15 and falls at 0.25 (30 km: 300.6 / 279.5 / 271.8 N at
+//! Mach 5 / 6 / 7). The Rayleigh pressure rise is convex in τ − 1 = ΔTt/Tt2, which at fixed δT
+//! falls like 1/Tt∞, faster than ṁ_a grows. A diverging combustor (`combustor = "shapiro"`,
+//! `combustor_area_ratio = 1.6`) rises with Mach at every δT, but expands inside the cowl, so the
+//! afterbody's share falls to 0–25 % against the paper's 60–80 %: the two claims pull against
+//! each other in a quasi-1-D model, and the default keeps the paper's geometry. `ahv reproduce`
+//! tabulates both live.
+//!
 //! ## Example
 //! ```
 //! use ahv_scramjet::{Engine, EngineConfig, EngineGeometry, EngineStatus, FlightState};

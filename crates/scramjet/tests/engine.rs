@@ -344,6 +344,69 @@ fn paper_trends() {
     assert!(tc_frac(5.0) < tc_frac(6.0) && tc_frac(6.0) < tc_frac(7.0));
 }
 
+/// Uninstalled thrust along Mach 5–7 in steps of 0.25 at one δT, α, altitude.
+fn tc_along_mach(e: &Engine, alpha_deg: f64, altitude_km: f64, phi: f64) -> Vec<f64> {
+    (0..=8)
+        .map(|k| {
+            let p = e
+                .point(&state(5.0 + 0.25 * k as f64, alpha_deg, altitude_km, phi))
+                .unwrap();
+            assert_eq!(p.status, EngineStatus::Ok);
+            p.thrust_uninstalled_n.unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn uninstalled_thrust_at_fixed_phi_rises_with_mach_where_the_model_says_so() {
+    // The paper (§4.3 conclusion 3): T_c rises with Mach at fixed δT. The default engine
+    // (Table 1's constant-area channel, Rayleigh burner) gives it at low δT, at every altitude
+    // and α of Table 3's corners: at δT ≤ 0.1 T_c rises monotonically over Mach 5–7.
+    let e = default_engine();
+    for (alpha, h) in [
+        (0.0, 25.0),
+        (0.0, 30.0),
+        (0.0, 35.0),
+        (4.0, 25.0),
+        (4.0, 35.0),
+    ] {
+        for phi in [0.05, 0.1] {
+            let tc = tc_along_mach(&e, alpha, h, phi);
+            assert!(
+                tc.windows(2).all(|w| w[1] > w[0]),
+                "α {alpha}, {h} km, δT {phi}: {tc:?}"
+            );
+        }
+    }
+    // ... and not at δT 0.25 (documented in the report's "Differences"): the constant-area
+    // Rayleigh pressure rise is convex in the heat release τ − 1 = ΔTt/Tt2, and ΔTt/Tt2 falls
+    // like 1/Tt∞ with Mach, so the burner's gain per unit δT falls faster than ṁ_a grows.
+    let tc = tc_along_mach(&e, 0.0, 30.0, 0.25);
+    assert!(tc[8] < tc[0], "{tc:?}");
+    // A diverging combustor (Shapiro, A3/A2 1.6) moves the expansion inside the engine: T_c then
+    // rises with Mach at fixed δT over 0.1–0.3, but the afterbody's share of the total falls far
+    // below the paper's 60–80 %. The two statements of the paper pull against each other here.
+    let diverging = Engine::new(
+        EngineGeometry::default(),
+        EngineConfig {
+            combustor: CombustorModel::Shapiro,
+            combustor_area_ratio: 1.6,
+            ..EngineConfig::default()
+        },
+    )
+    .unwrap();
+    for phi in [0.1, 0.2] {
+        let tc = tc_along_mach(&diverging, 0.0, 30.0, phi);
+        assert!(tc.windows(2).all(|w| w[1] > w[0]), "δT {phi}: {tc:?}");
+    }
+    let share = diverging
+        .point(&state(6.0, 0.0, 30.0, 0.3))
+        .unwrap()
+        .afterbody_share
+        .unwrap();
+    assert!(share < 0.4, "{share}");
+}
+
 #[test]
 fn statuses_and_words() {
     for (s, w) in [

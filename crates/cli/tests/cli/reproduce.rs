@@ -56,4 +56,16 @@ fn quick_reproduce_report_structure() {
         "trim tables for both models"
     );
     assert_eq!(report.matches("| P3 |").count(), 2);
+    // The fixed-δT Mach trend of T_c: one row per δT, for both engines (two trend words).
+    for phi in ["0.05", "0.1", "0.15", "0.25"] {
+        let row = report
+            .lines()
+            .find(|l| l.starts_with(&format!("| {phi} | ")))
+            .unwrap_or_else(|| panic!("trend row δT {phi}"));
+        let words = ["rises", "falls", "mixed"]
+            .iter()
+            .map(|w| row.matches(&format!("| {w} |")).count())
+            .sum::<usize>();
+        assert_eq!(words, 2, "{row}");
+    }
 }
