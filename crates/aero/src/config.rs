@@ -180,7 +180,7 @@ impl PressureLaws for MethodLaws {
         // other pair runs the same code with the dispatch per panel.
         macro_rules! run {
             ($w:expr, $l:expr) => {
-                set.integrate_group(
+                set.integrate_group_pure(
                     g,
                     v,
                     move |s| {

@@ -107,6 +107,41 @@ pub struct Group {
     pub end: usize,
 }
 
+/// How a chunk reuses pressure-law results (pure laws only).
+enum Reuse<'a> {
+    /// Call the law for every panel.
+    Off,
+    /// Reuse the previous panel's result when sin δ has the same bits.
+    Runs,
+    /// As `Runs`, and look other inclinations up in the group's cache.
+    Cache(&'a mut ReuseCache),
+}
+
+/// Groups from this size on use the [`ReuseCache`] (smaller ones only reuse runs).
+const REUSE_CACHE_MIN_PANELS: usize = 2048;
+
+/// Direct-mapped cache of (sin δ bits → (Cp, fallback)) for the pure laws: the faces of a
+/// parametric vehicle repeat a few dozen inclinations over thousands of panels.
+struct ReuseCache {
+    slots: [(u64, (f64, bool)); 1 << ReuseCache::BITS],
+}
+
+impl ReuseCache {
+    const BITS: u32 = 8;
+
+    fn new() -> Self {
+        // Tag u64::MAX is a NaN pattern; NaN inclinations never use the cache.
+        Self {
+            slots: [(u64::MAX, (0.0, false)); 1 << Self::BITS],
+        }
+    }
+
+    #[inline(always)]
+    fn slot(bits: u64) -> usize {
+        (bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize
+    }
+}
+
 /// Struct-of-arrays panel storage with the precomputed force and moment factors.
 #[derive(Clone, Debug, Default)]
 pub struct PanelSet {
@@ -223,6 +258,11 @@ impl PanelSet {
 
     /// Integrates one chunk `[lo, hi)` with the pressure laws `windward` (sin δ > 0) and
     /// `leeward` (sin δ ≤ 0); each returns (Cp, fallback used).
+    ///
+    ///
+    /// With a `cache` (pure laws only), a panel whose sin δ has the same bits as the previous
+    /// panel's, or as an earlier panel's still in the cache, takes that (Cp, fallback) without
+    /// calling the law again: exact, because the laws are functions of sin δ alone.
     #[inline]
     fn integrate_range<W, L>(
         &self,
@@ -231,6 +271,7 @@ impl PanelSet {
         v: [f64; 3],
         windward: &W,
         leeward: &L,
+        reuse: Reuse<'_>,
     ) -> GroupSums
     where
         W: Fn(f64) -> (f64, bool),
@@ -250,11 +291,50 @@ impl PanelSet {
             buf[i] = (nx[i] * v[0] + ny[i] * v[1] + nz[i] * v[2]).clamp(-1.0, 1.0);
         }
         let mut fallback = 0usize;
-        for b in buf.iter_mut() {
-            let s = *b;
-            let (cp, fb) = if s > 0.0 { windward(s) } else { leeward(s) };
-            fallback += fb as usize;
-            *b = cp;
+        let (reuse, mut cache) = match reuse {
+            Reuse::Off => (false, None),
+            Reuse::Runs => (true, None),
+            Reuse::Cache(c) => (true, Some(c)),
+        };
+        if reuse {
+            // The first panel never matches (`!bits` differs from `bits`).
+            let mut last_bits = buf.first().map_or(0, |s| !s.to_bits());
+            let mut last = (0.0, false);
+            for b in buf.iter_mut() {
+                let s = *b;
+                let bits = s.to_bits();
+                if bits != last_bits {
+                    last = match cache.as_deref_mut() {
+                        Some(cache) => {
+                            let slot = &mut cache.slots[ReuseCache::slot(bits)];
+                            if slot.0 == bits && !s.is_nan() {
+                                slot.1
+                            } else {
+                                let r = if s > 0.0 { windward(s) } else { leeward(s) };
+                                *slot = (bits, r);
+                                r
+                            }
+                        }
+                        None => {
+                            if s > 0.0 {
+                                windward(s)
+                            } else {
+                                leeward(s)
+                            }
+                        }
+                    };
+                    last_bits = bits;
+                }
+                fallback += last.1 as usize;
+                *b = last.0;
+            }
+        } else {
+            for b in buf.iter_mut() {
+                let s = *b;
+                let (cp, fb) = if s > 0.0 { windward(s) } else { leeward(s) };
+                fallback += fb as usize;
+                *b = cp;
+            }
         }
         let mut acc = [0.0f64; 6];
         for i in 0..n {
@@ -276,18 +356,65 @@ impl PanelSet {
     }
 
     /// Integrates group `g` (index into [`groups`](Self::groups)) at the velocity direction `v`
-    /// (geometry frame, [`velocity_direction_geometry`]), serially in chunk order.
+    /// (geometry frame, [`velocity_direction_geometry`]), serially in chunk order. The laws are
+    /// called once per panel.
     pub fn integrate_group<W, L>(&self, g: usize, v: [f64; 3], windward: W, leeward: L) -> GroupSums
+    where
+        W: Fn(f64) -> (f64, bool),
+        L: Fn(f64) -> (f64, bool),
+    {
+        self.integrate_group_impl(g, v, windward, leeward, false)
+    }
+
+    /// As [`integrate_group`](Self::integrate_group), for pure laws (the same sin δ always gives
+    /// the same result): the law is called once per distinct sin δ (bitwise) that the group's
+    /// 256-slot direct-mapped cache still holds, and a run of equal inclinations costs one
+    /// compare per panel. The bits of the result are those of `integrate_group`. The flat faces
+    /// of the parametric vehicle repeat a few dozen inclinations over thousands of panels (the
+    /// 66k-panel default mesh at α 0.25°, β −1.25°: 4 280 distinct values among 66 376 panels,
+    /// most of them on the wings and tail, whose triangles' normals differ in the last bits).
+    /// Only expensive laws gain (the pressure methods of [`MethodLaws`](crate::MethodLaws));
+    /// a constant Cp does not use it.
+    pub fn integrate_group_pure<W, L>(
+        &self,
+        g: usize,
+        v: [f64; 3],
+        windward: W,
+        leeward: L,
+    ) -> GroupSums
+    where
+        W: Fn(f64) -> (f64, bool),
+        L: Fn(f64) -> (f64, bool),
+    {
+        self.integrate_group_impl(g, v, windward, leeward, true)
+    }
+
+    fn integrate_group_impl<W, L>(
+        &self,
+        g: usize,
+        v: [f64; 3],
+        windward: W,
+        leeward: L,
+        reuse: bool,
+    ) -> GroupSums
     where
         W: Fn(f64) -> (f64, bool),
         L: Fn(f64) -> (f64, bool),
     {
         let Group { start, end, .. } = self.groups[g];
         let mut total = GroupSums::default();
+        // Small groups (the control surfaces of a coarse mesh in a sweep) keep only the
+        // run-of-equal-inclinations reuse: the cache's set-up would cost more than it saves.
+        let mut cache = (reuse && end - start >= REUSE_CACHE_MIN_PANELS).then(ReuseCache::new);
         let mut lo = start;
         while lo < end {
             let hi = (lo + CHUNK).min(end);
-            let part = self.integrate_range(lo, hi, v, &windward, &leeward);
+            let mode = match (&mut cache, reuse) {
+                (Some(c), _) => Reuse::Cache(c),
+                (None, true) => Reuse::Runs,
+                (None, false) => Reuse::Off,
+            };
+            let part = self.integrate_range(lo, hi, v, &windward, &leeward, mode);
             total.sums.add(&part.sums);
             total.fallback_panels += part.fallback_panels;
             lo = hi;
@@ -315,7 +442,16 @@ impl PanelSet {
         let starts: Vec<usize> = (start..end).step_by(CHUNK).collect();
         let parts: Vec<GroupSums> = starts
             .par_iter()
-            .map(|&lo| self.integrate_range(lo, (lo + CHUNK).min(end), v, &windward, &leeward))
+            .map(|&lo| {
+                self.integrate_range(
+                    lo,
+                    (lo + CHUNK).min(end),
+                    v,
+                    &windward,
+                    &leeward,
+                    Reuse::Off,
+                )
+            })
             .collect();
         let mut total = GroupSums::default();
         for part in &parts {
@@ -373,6 +509,68 @@ mod tests {
         // acts aft of the reference pushing up, so the nose goes down: C_m < 0.
         // m = r_b x f = (-1, 0, 0.5) x (0, 0, -2) = (0*(-2) - 0.5*0, 0.5*0 - (-1)(-2), 0) = (0, -2, 0).
         assert_eq!(r.sums.m, [0.0, -2.0, 0.0]);
+    }
+
+    #[test]
+    fn pure_integration_reuses_runs_with_the_same_bits() {
+        // Runs of equal normals (flat faces), isolated ones, ±0 inclinations and chunk
+        // boundaries: the reusing loop gives the bits of the per-panel loop, and calls the law
+        // once per run of bitwise-equal sin δ.
+        let mut panels = Vec::new();
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        while panels.len() < 3 * CHUNK + 17 {
+            let n = Vector3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5).normalize();
+            let n = if rnd() < 0.1 {
+                Vector3::new(0.0, 1.0, 0.0)
+            } else {
+                n
+            };
+            let run = if rnd() < 0.5 {
+                1
+            } else {
+                1 + (rnd() * 40.0) as usize
+            };
+            for _ in 0..run {
+                panels.push(PanelInput {
+                    centroid_m: Vector3::new(rnd(), rnd(), rnd()),
+                    normal: n,
+                    area_m2: rnd(),
+                });
+            }
+        }
+        let mut set = PanelSet::new();
+        set.push_group(0, panels.iter().copied(), &unit_ref())
+            .unwrap();
+        let calls = std::cell::Cell::new(0usize);
+        let wind = |s: f64| {
+            calls.set(calls.get() + 1);
+            (1.7 * s * s + 0.1 * s, s > 0.8)
+        };
+        let lee = |s: f64| {
+            calls.set(calls.get() + 1);
+            (0.3 * s, s < -0.9)
+        };
+        for (a, b) in [(0.1, 0.0), (0.4, -0.3), (-1.0, 0.7)] {
+            let v = velocity_direction_geometry(a, b);
+            calls.set(0);
+            let plain = set.integrate_group(0, v, wind, lee);
+            assert_eq!(calls.get(), set.len());
+            calls.set(0);
+            let pure = set.integrate_group_pure(0, v, wind, lee);
+            let bits = |g: &GroupSums| {
+                let BodySums { f, m } = g.sums;
+                f.iter().chain(&m).map(|x| x.to_bits()).collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&plain), bits(&pure));
+            assert_eq!(plain.fallback_panels, pure.fallback_panels);
+            assert!(calls.get() < set.len() / 2, "{} calls", calls.get());
+        }
     }
 
     #[test]
