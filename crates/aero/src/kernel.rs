@@ -15,6 +15,11 @@
 //! chunks of [`CHUNK`] panels whose partial sums are added serially in chunk order, so a
 //! parallel evaluation of one big group ([`PanelSet::integrate_group_par`]) gives the same bits
 //! as the serial one, for any thread count.
+//!
+//! Pure pressure laws ([`PanelSet::integrate_group_pure`]) are called once per distinct
+//! inclination: a panel whose sin δ has the same bits as its predecessor's, or as one in the
+//! group's 256-slot cache, takes that result. The flat faces of the parametric vehicle make most
+//! panels repeats; the result has the bits of one call per panel.
 
 use crate::error::{Error, Result};
 use nalgebra::Vector3;

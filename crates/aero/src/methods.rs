@@ -42,8 +42,12 @@
 //! HABP cone (Cp ∝ δ² ln δ) use the exponent-split [`PowTable`] / [`ahv_gas::table::LnTable`]
 //! and a series, not `powf`/`ln` (tested to 1e−10 relative against the direct forms); only the
 //! rarely used Van Dyke and ACM forms evaluate transcendental functions per panel. The panel
-//! loop ([`MethodLaws`](crate::MethodLaws)) runs with the common method pairs as constants.
-//! Measured: 7.1e7 panel evaluations/s per core with the paper's mix (README, `cargo bench`).
+//! loop ([`MethodLaws`](crate::MethodLaws)) runs with the common method pairs as constants, and
+//! calls a law once per distinct inclination of a component
+//! ([`PanelSet::integrate_group_pure`](crate::kernel::PanelSet::integrate_group_pure): exact,
+//! since every law here is a function of s alone). Measured (README, `cargo bench`): 7.1e7
+//! law evaluations/s per core, which is the speed on a mesh whose inclinations never repeat;
+//! on the faceted default vehicle, with the reuse, the panel rate is about twice that.
 //!
 //! **Dahlem–Buck pitfall** (§4.1): Tudat codes the bracket as (1 + sin(4δ^{0.75})), a misreading
 //! of (sin 4δ)^{−3/4}; this module follows HABP/PDAS (tested: 0.08127 at M 6, 10°, not Tudat's
