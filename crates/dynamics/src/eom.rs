@@ -589,8 +589,9 @@ pub fn evaluate<M: ForceModel + ?Sized>(
 }
 
 /// [`evaluate`]; `heating` false leaves `heating_w_m2` at 0 (it enters no derivative, and its
-/// power law costs two `powf`), for [`derivatives`].
-fn evaluate_with<M: ForceModel + ?Sized>(
+/// power law costs two `powf`), for [`derivatives`] and the integration stages of
+/// [`crate::simulate::simulate`].
+pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     veh: &Vehicle6Dof,
     model: &M,
     x: &State,

@@ -18,6 +18,23 @@ pub fn rk4_step<const N: usize, E>(
     h: f64,
 ) -> Result<[f64; N], E> {
     let k1 = f(t, y)?;
+    rk4_step_from(f, t, y, h, &k1)
+}
+
+/// [`rk4_step`] with the first stage `k1 = f(t, y)` already known (a caller that evaluated the
+/// right-hand side at `(t, y)` anyway, e.g. for its checks, saves one of the four evaluations).
+/// The same operations in the same order as [`rk4_step`]: the same bits for the same `k1`.
+///
+/// # Errors
+/// The right-hand side's error, at the first of stages 2–4 that fails.
+pub fn rk4_step_from<const N: usize, E>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+    k1: &[f64; N],
+) -> Result<[f64; N], E> {
+    let k1 = *k1;
     let k2 = f(t + 0.5 * h, &axpy(y, 0.5 * h, &k1))?;
     let k3 = f(t + 0.5 * h, &axpy(y, 0.5 * h, &k2))?;
     let k4 = f(t + h, &axpy(y, h, &k3))?;

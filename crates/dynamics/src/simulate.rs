@@ -5,10 +5,10 @@
 //! above the given maxima), `left_atmosphere` (US76 range). Samples go to a sink at the log rate
 //! (and at the stop), so a diverging run still logs up to where it diverged.
 
-use crate::eom::{Controls, Evaluation, State, Vehicle6Dof, evaluate};
+use crate::eom::{Controls, Evaluation, State, Vehicle6Dof, evaluate, evaluate_with};
 use crate::error::{Result, check_range};
-use crate::integrate::rk4_step;
-use crate::model::ForceModel;
+use crate::integrate::rk4_step_from;
+use crate::model::{ForceModel, Validity};
 
 /// A controller: controls from time and state (called once per integration step).
 pub trait Controller {
@@ -209,8 +209,8 @@ pub struct SimResult {
     pub detail: Option<String>,
 }
 
-fn saturate<M: ForceModel + ?Sized>(model: &M, u: Controls) -> Controls {
-    let v = model.validity();
+/// `u` clamped to the control ranges of `v` (the model's validity); non-finite values pass.
+fn saturate(v: &Validity, u: Controls) -> Controls {
     let cl = |x: f64, lo: f64, hi: f64| if x.is_finite() { x.clamp(lo, hi) } else { x };
     Controls {
         de1_rad: cl(u.de1_rad, v.de_rad.min, v.de_rad.max),
@@ -218,6 +218,14 @@ fn saturate<M: ForceModel + ?Sized>(model: &M, u: Controls) -> Controls {
         dr_rad: cl(u.dr_rad, v.dr_rad.min, v.dr_rad.max),
         phi: cl(u.phi, v.phi.min, v.phi.max),
     }
+}
+
+/// The 13 integrated rates of an evaluation: the 12 state derivatives and the fuel flow.
+fn stage(e: &Evaluation) -> [f64; 13] {
+    let mut out = [0.0; 13];
+    out[..12].copy_from_slice(&e.xdot.to_array());
+    out[12] = e.fuel_flow_kg_s;
+    out
 }
 
 /// Simulates from `x0` with `controller` plus the schedule; each sample goes to `sink`.
@@ -322,7 +330,7 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
                 InputChannel::Phi => u[3] += d,
             }
         }
-        let u = saturate(model, Controls::from_array(&u));
+        let u = saturate(&validity, Controls::from_array(&u));
         let e = match evaluate(veh, model, &x, &u) {
             Ok(e) => e,
             Err(err) => {
@@ -357,16 +365,14 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         if k == steps {
             break;
         }
+        // Stages 2–4 of RK4: the derivatives only (heating enters none of them). The first
+        // stage is `e`, already evaluated at (t, y) with these controls for the checks above:
+        // the same function at the same point, so the same bits as evaluating it again.
         let mut f = |_t: f64, z: &[f64; 13]| -> Result<[f64; 13]> {
             let xs = State::from_array(&std::array::from_fn(|i| z[i]));
-            let ev = evaluate(veh, model, &xs, &u)?;
-            let d = ev.xdot.to_array();
-            let mut out = [0.0; 13];
-            out[..12].copy_from_slice(&d);
-            out[12] = ev.fuel_flow_kg_s;
-            Ok(out)
+            Ok(stage(&evaluate_with(veh, model, &xs, &u, false)?))
         };
-        match rk4_step(&mut f, t, &y, opts.dt_s) {
+        match rk4_step_from(&mut f, t, &y, opts.dt_s, &stage(&e)) {
             Ok(yn) => y = yn,
             Err(err) => {
                 res.status = if y[3] - crate::eom::R_E_M < 1000.0 {
