@@ -14,9 +14,10 @@
 //! in order; a term is then just the slot of its root node ([`Program::slots`]). The nodes are
 //! ordered ([`schedule`]) into runs of one kind (products, sums, differences, quotients, the
 //! rest), and each run of arithmetic is one loop over operand pairs with no dispatch per node.
-//! [`Program::with_values`] keeps the buffer on the stack in a power-of-two array (32 to 512
-//! slots; on the heap past that), so that masked indices (see [`index_mask`]) need no bounds
-//! checks; nothing is zeroed per node or per term.
+//! [`Program::with_values`] runs into a per-thread scratch array of 512 slots (a power of two, so
+//! that masked indices, see [`index_mask`], need no bounds checks), reused and never zeroed:
+//! every slot a program reads it has written first. Only a nested call or a bigger program
+//! takes a fresh buffer (on the stack; on the heap past 512 slots).
 //!
 //! **Bit-identical to the term interpreter** ([`crate::terms::CompiledTerm::eval`]): every node
 //! performs exactly the floating-point operation the interpreter performs, on the same operands
@@ -37,6 +38,7 @@
 
 use crate::error::{Error, Result};
 use crate::terms::{Expr, Func};
+use std::cell::RefCell;
 use std::collections::HashMap;
 
 /// One computed node: the operation and its operand slots.
@@ -381,6 +383,15 @@ fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
     order
 }
 
+/// Slots of the per-thread scratch buffer of [`Program::with_values`] (a power of two).
+const SCRATCH_SLOTS: usize = 512;
+
+thread_local! {
+    /// The value buffer of [`Program::with_values`] for programs of up to `SCRATCH_SLOTS` slots:
+    /// reused, never zeroed (every slot is written before it is read).
+    static SCRATCH: RefCell<[f64; SCRATCH_SLOTS]> = const { RefCell::new([0.0; SCRATCH_SLOTS]) };
+}
+
 /// Terms compiled into one hash-consed expression DAG over a value buffer (see the module docs).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Program {
@@ -552,20 +563,37 @@ impl Program {
         }
     }
 
-    /// Runs the program at `vars` into a buffer on the stack (on the heap past 512 slots) and
-    /// hands the values to `f`: a slice of at least [`Self::len`] values, whose length is a power
-    /// of two for a buffer on the stack (see [`index_mask`]).
+    /// Runs the program at `vars` into a value buffer and hands the values to `f`: a slice of at
+    /// least [`Self::len`] values, whose length is a power of two for a buffer of up to
+    /// `SCRATCH_SLOTS` slots (see [`index_mask`]).
+    ///
+    /// The buffer is this thread's scratch array (`SCRATCH`), so that no call zeroes one (a
+    /// fresh 64-slot stack array costs a 512-byte `memset`, 7 % of an evaluation of the paper
+    /// model). Nothing stale is ever read: the variables and constants are copied in and every
+    /// node is written before any node or term reads it (topological order), and `f` reads only
+    /// term slots. A nested call on the same thread (the scratch already borrowed) and programs
+    /// of more than `SCRATCH_SLOTS` slots use a fresh buffer instead, on the stack or the heap.
     #[inline]
     pub(crate) fn with_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
         let n = self.len();
-        if n <= 32 {
-            self.on_stack::<32, R>(vars, f)
-        } else if n <= 64 {
+        let mut f = Some(f);
+        if n <= SCRATCH_SLOTS {
+            // `try_with` fails only while the thread is being torn down, `try_borrow_mut` in a
+            // nested call: both leave `f` untaken for a fresh buffer below.
+            let r = SCRATCH.try_with(|s| {
+                let mut buf = s.try_borrow_mut().ok()?;
+                self.run_masked(vars, &mut buf[..], SCRATCH_SLOTS - 1);
+                f.take().map(|f| f(&buf[..]))
+            });
+            if let Ok(Some(r)) = r {
+                return r;
+            }
+        }
+        let Some(f) = f.take() else {
+            unreachable!("`f` is taken only by a call that returned")
+        };
+        if n <= 64 {
             self.on_stack::<64, R>(vars, f)
-        } else if n <= 128 {
-            self.on_stack::<128, R>(vars, f)
-        } else if n <= 256 {
-            self.on_stack::<256, R>(vars, f)
         } else if n <= 512 {
             self.on_stack::<512, R>(vars, f)
         } else {
