@@ -478,6 +478,7 @@ fn unit(y: f64, x: f64) -> (f64, f64) {
     if h > 0.0 { (y / h, x / h) } else { (0.0, 1.0) }
 }
 
+#[inline(always)]
 fn kinematics(x: &State) -> Kinematics {
     let sc_phi = x.phi_rad.sin_cos();
     let sc_theta = x.theta_rad.sin_cos();
@@ -590,7 +591,10 @@ pub fn evaluate<M: ForceModel + ?Sized>(
 
 /// [`evaluate`]; `heating` false leaves `heating_w_m2` at 0 (it enters no derivative, and its
 /// power law costs two `powf`), for [`derivatives`] and the integration stages of
-/// [`crate::simulate::simulate`].
+/// [`crate::simulate::simulate`]. Always inlined: a caller that keeps only some of the fields
+/// (the integration stages keep the derivatives and the fuel flow) neither computes nor copies
+/// the rest.
+#[inline(always)]
 pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     veh: &Vehicle6Dof,
     model: &M,

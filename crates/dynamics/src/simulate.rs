@@ -221,6 +221,7 @@ fn saturate(v: &Validity, u: Controls) -> Controls {
 }
 
 /// The 13 integrated rates of an evaluation: the 12 state derivatives and the fuel flow.
+#[inline(always)]
 fn stage(e: &Evaluation) -> [f64; 13] {
     let mut out = [0.0; 13];
     out[..12].copy_from_slice(&e.xdot.to_array());

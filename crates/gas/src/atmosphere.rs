@@ -71,18 +71,51 @@ static BASES: LazyLock<[(f64, f64); 7]> = LazyLock::new(|| {
         let (hb, lb) = LAYERS[k - 1];
         let (tb, pb) = out[k - 1];
         let dh = LAYERS[k].0 - hb;
-        out[k] = layer_state(tb, pb, lb, dh);
+        out[k] = layer_state(&Layer::new(hb, lb, tb, pb), dh);
     }
     out
 });
 
+/// One layer with the constants [`us76`] needs, computed once: the same operations on the same
+/// values as computing them per call, so the same bits, minus a division per call.
+#[derive(Clone, Copy, Debug)]
+struct Layer {
+    /// Base geopotential altitude H_b \[m\].
+    hb: f64,
+    /// Lapse rate L_b [K/m].
+    lb: f64,
+    /// Base temperature T_b \[K\].
+    tb: f64,
+    /// Base pressure p_b \[Pa\].
+    pb: f64,
+    /// `g0 / (R L_b)` (gradient layers) or `R T_b` (isothermal layers).
+    k: f64,
+}
+
+impl Layer {
+    fn new(hb: f64, lb: f64, tb: f64, pb: f64) -> Self {
+        let k = if lb == 0.0 {
+            R_US76_J_KG_K * tb
+        } else {
+            G0_M_S2 / (R_US76_J_KG_K * lb)
+        };
+        Self { hb, lb, tb, pb, k }
+    }
+}
+
+/// The seven layers of [`LAYERS`] with their bases ([`BASES`]).
+static LAYER_CONSTANTS: LazyLock<[Layer; 7]> = LazyLock::new(|| {
+    std::array::from_fn(|k| Layer::new(LAYERS[k].0, LAYERS[k].1, BASES[k].0, BASES[k].1))
+});
+
 /// Temperature and pressure a height `dh` [m, geopotential] above a layer base.
-fn layer_state(tb: f64, pb: f64, lb: f64, dh: f64) -> (f64, f64) {
-    if lb == 0.0 {
-        (tb, pb * (-G0_M_S2 * dh / (R_US76_J_KG_K * tb)).exp())
+#[inline]
+fn layer_state(l: &Layer, dh: f64) -> (f64, f64) {
+    if l.lb == 0.0 {
+        (l.tb, l.pb * (-G0_M_S2 * dh / l.k).exp())
     } else {
-        let t = tb + lb * dh;
-        (t, pb * (tb / t).powf(G0_M_S2 / (R_US76_J_KG_K * lb)))
+        let t = l.tb + l.lb * dh;
+        (t, l.pb * (l.tb / t).powf(l.k))
     }
 }
 
@@ -136,15 +169,15 @@ pub fn geopotential_m(altitude_m: f64) -> f64 {
 ///
 /// # Errors
 /// [`AtmosphereError::AltitudeOutOfRange`] for a non-finite altitude or one outside 0–86 km.
+#[inline]
 pub fn us76(altitude_m: f64) -> Result<Atmosphere, AtmosphereError> {
     if !altitude_m.is_finite() || !(MIN_ALTITUDE_M..=MAX_ALTITUDE_M).contains(&altitude_m) {
         return Err(AtmosphereError::AltitudeOutOfRange { altitude_m });
     }
     let h = geopotential_m(altitude_m);
     let k = LAYERS.iter().rposition(|&(hb, _)| h >= hb).unwrap_or(0);
-    let (hb, lb) = LAYERS[k];
-    let (tb, pb) = BASES[k];
-    let (t, p) = layer_state(tb, pb, lb, h - hb);
+    let layer = &LAYER_CONSTANTS[k];
+    let (t, p) = layer_state(layer, h - layer.hb);
     Ok(Atmosphere {
         temperature_k: t,
         pressure_pa: p,
@@ -236,6 +269,32 @@ mod tests {
         let top = us76(MAX_ALTITUDE_M).unwrap();
         assert_relative_eq!(top.temperature_k, 186.946, max_relative = 1e-5);
         assert_relative_eq!(top.pressure_pa, 0.373_384, max_relative = 2e-5);
+    }
+
+    #[test]
+    fn layer_constants_give_the_per_call_formula_bit_for_bit() {
+        // The formulas with every constant computed per call, as before the layer constants.
+        let per_call = |z: f64| {
+            let h = geopotential_m(z);
+            let k = LAYERS.iter().rposition(|&(hb, _)| h >= hb).unwrap_or(0);
+            let (hb, lb) = LAYERS[k];
+            let (tb, pb) = BASES[k];
+            let dh = h - hb;
+            if lb == 0.0 {
+                (tb, pb * (-G0_M_S2 * dh / (R_US76_J_KG_K * tb)).exp())
+            } else {
+                let t = tb + lb * dh;
+                (t, pb * (tb / t).powf(G0_M_S2 / (R_US76_J_KG_K * lb)))
+            }
+        };
+        let mut z = 0.0;
+        while z <= MAX_ALTITUDE_M {
+            let a = us76(z).unwrap();
+            let (t, p) = per_call(z);
+            assert_eq!(a.temperature_k.to_bits(), t.to_bits(), "{z}");
+            assert_eq!(a.pressure_pa.to_bits(), p.to_bits(), "{z}");
+            z += 7.25;
+        }
     }
 
     #[test]
