@@ -457,8 +457,9 @@ pub struct AeroAngles {
 }
 
 /// The attitude and path trigonometry of a state, computed once per evaluation (six `sin_cos`,
-/// two `atan2`, one `asin`): the DCM, the aerodynamic angles and their sines and cosines, the
-/// latter from the DCM's own components rather than from the angles again.
+/// two `atan2`, the second only when σ itself is wanted, one `asin`): the DCM, the aerodynamic
+/// angles and their sines and cosines, the latter from the DCM's own components rather than from
+/// the angles again.
 struct Kinematics {
     c_bn: Matrix3<f64>,
     angles: AeroAngles,
@@ -479,7 +480,8 @@ fn unit(y: f64, x: f64) -> (f64, f64) {
 }
 
 #[inline(always)]
-fn kinematics(x: &State) -> Kinematics {
+/// `sigma` false leaves `angles.sigma_rad` at 0 (its sine and cosine are computed either way).
+fn kinematics(x: &State, sigma: bool) -> Kinematics {
     let sc_phi = x.phi_rad.sin_cos();
     let sc_theta = x.theta_rad.sin_cos();
     let c = dcm(sc_phi, sc_theta, x.psi_rad.sin_cos());
@@ -499,7 +501,7 @@ fn kinematics(x: &State) -> Kinematics {
         angles: AeroAngles {
             alpha_rad: alpha,
             beta_rad: beta,
-            sigma_rad: w12.atan2(w22),
+            sigma_rad: if sigma { w12.atan2(w22) } else { 0.0 },
         },
         sc_alpha: (sa, ca),
         sc_beta: (sb, cb),
@@ -515,7 +517,7 @@ fn kinematics(x: &State) -> Kinematics {
 /// v_b = C_bn v_n with v_n = V(cosμ cosχ, cosμ sinχ, −sinμ); α = atan2(w, u), β = asin(v/V);
 /// `C_wn = R3(β) R2(−α) C_bn`, `σ = atan2(C_wn[1][2], C_wn[2][2])`.
 pub fn aero_angles(x: &State) -> AeroAngles {
-    kinematics(x).angles
+    kinematics(x, true).angles
 }
 
 /// Euler angles (φ, θ, ψ) of the body whose aerodynamic angles are (α, β, σ) when the velocity
@@ -589,8 +591,10 @@ pub fn evaluate<M: ForceModel + ?Sized>(
     evaluate_with(veh, model, x, u, true)
 }
 
-/// [`evaluate`]; `heating` false leaves `heating_w_m2` at 0 (it enters no derivative, and its
-/// power law costs two `powf`), for [`derivatives`] and the integration stages of
+/// [`evaluate`]; `full` false leaves `heating_w_m2` and `angles.sigma_rad` at 0 (neither enters a
+/// derivative: the power law of the heating costs two `powf`, σ an `atan2`, and the equations
+/// use σ only through its sine and cosine, which come from the DCM), for [`derivatives`] and the
+/// integration stages of
 /// [`crate::simulate::simulate`]. Always inlined: a caller that keeps only some of the fields
 /// (the integration stages keep the derivatives and the fuel flow) neither computes nor copies
 /// the rest.
@@ -600,11 +604,11 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     model: &M,
     x: &State,
     u: &Controls,
-    heating: bool,
+    full: bool,
 ) -> Result<Evaluation> {
     let atm = us76(x.altitude_m())?;
     let v = x.v_m_s;
-    let kin = kinematics(x);
+    let kin = kinematics(x, full);
     let angles = kin.angles;
     let mach = v / atm.speed_of_sound_m_s;
     let qbar = 0.5 * atm.density_kg_m3 * v * v;
@@ -677,7 +681,7 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
         atmosphere: atm,
         mach,
         dynamic_pressure_pa: qbar,
-        heating_w_m2: if heating {
+        heating_w_m2: if full {
             veh.heating.rate_w_m2(atm.density_kg_m3, v)
         } else {
             0.0

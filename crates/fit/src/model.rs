@@ -18,9 +18,9 @@
 //! [`crate::terms::CompiledTerm::eval`] and summing (tested on random points, special values
 //! included, for the paper model in each reading and for fitted term sets; a NaN result is a
 //! NaN either way). Measured (`cargo bench --bench fit -- model_eval`, shared 2-core box): one
-//! `eval` of the paper model or the extended fitted model about 160 ns, was 4.1–4.4 µs with a
+//! `eval` of the paper model or the extended fitted model about 150 ns, was 4.1–4.4 µs with a
 //! stack interpreter per term; the 6-DOF right-hand side with the paper model (`cargo bench
-//! --bench dynamics -- rhs_fit_model`) about 0.55 µs, was 4.3 µs (hand-coded equations: 0.38 µs).
+//! --bench dynamics -- rhs_fit_model`) about 0.37 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
 
 use crate::error::{Error, Result};
 use crate::program::{Program, index_mask};
