@@ -49,6 +49,21 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
+    // The same with the hand-coded Eqs. 2-13 (compiled code instead of the model file's
+    // expression graph): what a model costs beyond the equations of motion.
+    g.bench_function("simulate_1s_at_1khz_paper_equations", |b| {
+        b.iter(|| {
+            simulate(
+                &veh,
+                &pe,
+                black_box(&x0),
+                &mut OpenLoop(u0),
+                &opts,
+                &mut |_| Ok(()),
+            )
+            .unwrap()
+        })
+    });
     g.throughput(Throughput::Elements(1));
     g.bench_function("trim_full_p1", |b| {
         b.iter(|| {
