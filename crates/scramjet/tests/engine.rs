@@ -360,8 +360,8 @@ fn tc_along_mach(e: &Engine, alpha_deg: f64, altitude_km: f64, phi: f64) -> Vec<
 #[test]
 fn uninstalled_thrust_at_fixed_phi_rises_with_mach_where_the_model_says_so() {
     // The paper (§4.3 conclusion 3): T_c rises with Mach at fixed δT. The default engine
-    // (Table 1's constant-area channel, Rayleigh burner) gives it at low δT, at every altitude
-    // and α of Table 3's corners: at δT ≤ 0.1 T_c rises monotonically over Mach 5–7.
+    // (Table 1's constant-area channel, Rayleigh burner) gives it at low δT: at δT ≤ 0.1 T_c
+    // rises monotonically over Mach 5–7 at 25, 30 and 35 km, α 0 and 4°.
     let e = default_engine();
     for (alpha, h) in [
         (0.0, 25.0),
