@@ -1,6 +1,8 @@
 //! Criterion benches of the panel aerodynamics (figures in the README):
 //! - `aero_kernel/<laws>/<threads>/<panels>`: panel evaluations per second (one evaluation =
-//!   one panel at one flight condition: inclination, Cp, six multiply-adds) for the default
+//!   one panel at one flight condition: inclination, Cp, six multiply-adds; the paper mix calls
+//!   a law once per distinct inclination of a component, `PanelSet::integrate_group_pure`, and
+//!   the faceted default vehicle repeats most of them) for the default
 //!   vehicle at about 5k, 20k and 80k panels, with the paper's method mix and with a constant Cp
 //!   (the floor set by streaming panels and summing forces). `seq`: one condition at a time on
 //!   one thread; `rayon2`: a batch of conditions spread over a 2-thread pool (order-preserving).
