@@ -264,10 +264,10 @@ impl PanelSet {
     /// Integrates one chunk `[lo, hi)` with the pressure laws `windward` (sin δ > 0) and
     /// `leeward` (sin δ ≤ 0); each returns (Cp, fallback used).
     ///
-    ///
-    /// With a `cache` (pure laws only), a panel whose sin δ has the same bits as the previous
-    /// panel's, or as an earlier panel's still in the cache, takes that (Cp, fallback) without
-    /// calling the law again: exact, because the laws are functions of sin δ alone.
+    /// With `reuse` (pure laws only), a panel whose sin δ has the same bits as the previous
+    /// panel's, or (with a cache) as an earlier panel's still in the cache, takes that
+    /// (Cp, fallback) without calling the law again: exact, because the laws are functions of
+    /// sin δ alone.
     #[inline]
     fn integrate_range<W, L>(
         &self,
@@ -549,9 +549,13 @@ mod tests {
                 });
             }
         }
+        // Group 0 is large enough for the cache, group 1 reuses runs only.
         let mut set = PanelSet::new();
         set.push_group(0, panels.iter().copied(), &unit_ref())
             .unwrap();
+        set.push_group(1, panels[..1500].iter().copied(), &unit_ref())
+            .unwrap();
+        assert!(panels.len() >= REUSE_CACHE_MIN_PANELS && 1500 < REUSE_CACHE_MIN_PANELS);
         let calls = std::cell::Cell::new(0usize);
         let wind = |s: f64| {
             calls.set(calls.get() + 1);
@@ -561,20 +565,24 @@ mod tests {
             calls.set(calls.get() + 1);
             (0.3 * s, s < -0.9)
         };
-        for (a, b) in [(0.1, 0.0), (0.4, -0.3), (-1.0, 0.7)] {
+        for ((a, b), g) in [(0.1, 0.0), (0.4, -0.3), (-1.0, 0.7)]
+            .into_iter()
+            .flat_map(|ab| [(ab, 0), (ab, 1)])
+        {
             let v = velocity_direction_geometry(a, b);
+            let n = set.groups()[g].end - set.groups()[g].start;
             calls.set(0);
-            let plain = set.integrate_group(0, v, wind, lee);
-            assert_eq!(calls.get(), set.len());
+            let plain = set.integrate_group(g, v, wind, lee);
+            assert_eq!(calls.get(), n);
             calls.set(0);
-            let pure = set.integrate_group_pure(0, v, wind, lee);
+            let pure = set.integrate_group_pure(g, v, wind, lee);
             let bits = |g: &GroupSums| {
                 let BodySums { f, m } = g.sums;
                 f.iter().chain(&m).map(|x| x.to_bits()).collect::<Vec<_>>()
             };
             assert_eq!(bits(&plain), bits(&pure));
             assert_eq!(plain.fallback_panels, pure.fallback_panels);
-            assert!(calls.get() < set.len() / 2, "{} calls", calls.get());
+            assert!(calls.get() < n / 2, "group {g}: {} calls", calls.get());
         }
     }
 
