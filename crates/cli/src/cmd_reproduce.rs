@@ -53,7 +53,8 @@ const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)]
 /// equivalence ratio at Mach 5 (≈ 0.29), so that the three compare at the same δT.
 const ENGINE_POINT_PHI: &str = "0.25";
 
-/// δT axis of the report's fixed-δT Mach-trend table (Mach 5, 6, 7 at α 0, 30 km).
+/// δT axis of the report's fixed-δT Mach-trend table (Mach 5, 6, 7 at α 0, 30 km); it includes
+/// `ENGINE_POINT_PHI`, the δT the "Differences" section quotes as the high one.
 const TREND_PHI: &str = "0.05,0.1,0.15,0.25";
 
 /// A3/A2 of the diverging-combustor variant in the Mach-trend table.
@@ -88,6 +89,22 @@ fn diverging_config(user: Option<&Path>) -> Result<String> {
     ))
 }
 
+/// The afterbody's fraction of the total thrust (none without both, or at zero thrust).
+fn afterbody_share(afterbody_n: Option<f64>, total_n: Option<f64>) -> Option<f64> {
+    match (afterbody_n, total_n) {
+        (Some(a), Some(t)) if t.abs() > 0.0 => Some(a / t),
+        _ => None,
+    }
+}
+
+/// The distinct δT of trend rows that pass `pick`, ascending.
+fn trend_phis(rows: &[TrendRow], pick: impl Fn(f64) -> bool) -> Vec<f64> {
+    let mut phis: Vec<f64> = rows.iter().map(|r| r.1).filter(|&p| pick(p)).collect();
+    phis.sort_by(f64::total_cmp);
+    phis.dedup();
+    phis
+}
+
 /// One row of a Mach-trend sweep: (Mach, δT, status, T_c N, afterbody share).
 type TrendRow = (f64, f64, String, Option<f64>, Option<f64>);
 
@@ -113,10 +130,7 @@ fn read_engine_trend(path: &Path) -> Result<Vec<TrendRow>> {
     for rec in rd.records() {
         let rec = rec?;
         let f = |i: usize| rec.get(i).and_then(|v| v.parse::<f64>().ok());
-        let share = match (f(ita), f(it)) {
-            (Some(a), Some(t)) if t.abs() > 0.0 => Some(a / t),
-            _ => None,
-        };
+        let share = afterbody_share(f(ita), f(it));
         let (Some(mach), Some(phi)) = (f(im), f(ip)) else {
             bail!("{}: a row without mach or phi", path.display());
         };
@@ -697,10 +711,8 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          |---|---|---|---|---|---|---|---|"
     );
     for (mach, p) in x.engine_points {
-        let share = match (num(p, "thrust_afterbody_n"), num(p, "thrust_n")) {
-            (Some(a), Some(t)) if t.abs() > 0.0 => Some(100.0 * a / t),
-            _ => None,
-        };
+        let share =
+            afterbody_share(num(p, "thrust_afterbody_n"), num(p, "thrust_n")).map(|x| 100.0 * x);
         let _ = writeln!(
             w,
             "| {mach} | {} | {} | {} | {} | {} % | {} | {} |",
@@ -889,9 +901,11 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          at φ = 1 against equilibrium chemistry (see the scramjet crate documentation).\n\
          - Uninstalled thrust at a fixed δT (the Mach-trend table in the scramjet section): \
          with Table 1's constant-area channel it rises with Mach at low δT ({}) but not at \
-         δT 0.25 ({}), where the paper says it rises at a falling rate. The Rayleigh burner's \
+         δT {ENGINE_POINT_PHI} ({}), where the paper says it rises at a falling rate. The \
+         Rayleigh burner's \
          pressure rise is convex in the relative heat release ΔTt/Tt2, and at fixed δT that \
-         falls like 1/Tt∞ with Mach, faster than the captured air grows (capture ratio {}). A diverging combustor rises with Mach at every δT of the table, but \
+         falls like 1/Tt∞ with Mach, faster than the captured air grows (capture ratio {}). A diverging \
+         combustor rises with Mach at every δT of the table, but \
          then the expansion happens inside the engine and the afterbody gives well under the \
          paper's 60–80 % of the thrust: in this quasi-1-D model the paper's two statements pull \
          against each other, and the default keeps Table 1's geometry (and the afterbody share).\n\
@@ -900,7 +914,7 @@ fn render_report(x: &ReportInputs<'_>) -> String {
          database over the whole Table 3 grid; [fit.md](fit.md) plots predicted against data for \
          each coefficient and shows where the residuals lie. No terms were added to chase RE.\n",
         trend_words(x.engine_trend, |phi| phi <= 0.1),
-        trend_words(x.engine_trend, |phi| phi == 0.25),
+        trend_words(x.engine_trend, |phi| phi.to_string() == ENGINE_POINT_PHI),
         x.engine_points
             .iter()
             .map(|(m, p)| format!("{} at Ma {m}", fmt(num(p, "capture_ratio"), 3)))
@@ -920,10 +934,8 @@ fn trend_words(trend: &[(&str, &str, Vec<TrendRow>)], pick: impl Fn(f64) -> bool
     let Some((_, _, rows)) = trend.first() else {
         return "–".to_string();
     };
-    let mut phis: Vec<f64> = rows.iter().map(|r| r.1).filter(|&p| pick(p)).collect();
-    phis.sort_by(f64::total_cmp);
-    phis.dedup();
-    phis.iter()
+    trend_phis(rows, pick)
+        .iter()
         .map(|&phi| {
             let tc: Vec<Option<f64>> = rows.iter().filter(|r| r.1 == phi).map(|r| r.3).collect();
             let n: Vec<String> = tc.iter().map(|v| fmt(*v, 1)).collect();
@@ -966,10 +978,7 @@ fn engine_trend_table(w: &mut String, trend: &[(&str, &str, Vec<TrendRow>)]) {
     let Some((_, _, first)) = trend.first() else {
         return;
     };
-    let mut phis: Vec<f64> = first.iter().map(|r| r.1).collect();
-    phis.sort_by(f64::total_cmp);
-    phis.dedup();
-    for phi in phis {
+    for phi in trend_phis(first, |_| true) {
         let mut line = format!("| {phi} |");
         for (_, _, rows) in trend {
             let at: Vec<&TrendRow> = rows.iter().filter(|r| r.1 == phi).collect();
