@@ -4,6 +4,7 @@
 use crate::error::{Error, Result};
 use crate::model::{AirframeData, ForceInputs, ForceModel};
 use ahv_gas::atmosphere::{Atmosphere, us76};
+use ahv_gas::fastmath::sin_cos;
 use nalgebra::Matrix3;
 
 /// Gravitational parameter of the Earth G·M [m³/s²] (WGS 84; not given by the paper).
@@ -474,7 +475,16 @@ struct Kinematics {
 }
 
 /// (y/h, x/h) with h = √(x² + y²): the sine and cosine of atan2(y, x); (0, 1) at the origin.
+/// The arguments here are components of unit vectors, so x² + y² cannot overflow: one `sqrt`
+/// and one division serve both (`hypot`, a libm call, only where x² + y² would lose bits to
+/// underflow).
+#[inline(always)]
 fn unit(y: f64, x: f64) -> (f64, f64) {
+    let h2 = x * x + y * y;
+    if h2 >= 1e-280 {
+        let inv = 1.0 / h2.sqrt();
+        return (y * inv, x * inv);
+    }
     let h = x.hypot(y);
     if h > 0.0 { (y / h, x / h) } else { (0.0, 1.0) }
 }
@@ -482,11 +492,11 @@ fn unit(y: f64, x: f64) -> (f64, f64) {
 #[inline(always)]
 /// `sigma` false leaves `angles.sigma_rad` at 0 (its sine and cosine are computed either way).
 fn kinematics(x: &State, sigma: bool) -> Kinematics {
-    let sc_phi = x.phi_rad.sin_cos();
-    let sc_theta = x.theta_rad.sin_cos();
-    let c = dcm(sc_phi, sc_theta, x.psi_rad.sin_cos());
-    let (smu, cmu) = x.mu_rad.sin_cos();
-    let (schi, cchi) = x.chi_rad.sin_cos();
+    let sc_phi = sin_cos(x.phi_rad);
+    let sc_theta = sin_cos(x.theta_rad);
+    let c = dcm(sc_phi, sc_theta, sin_cos(x.psi_rad));
+    let (smu, cmu) = sin_cos(x.mu_rad);
+    let (schi, cchi) = sin_cos(x.chi_rad);
     let vn = nalgebra::Vector3::new(cmu * cchi, cmu * schi, -smu);
     let vb = c * vn;
     let alpha = vb[2].atan2(vb[0]);
@@ -588,13 +598,24 @@ pub fn evaluate<M: ForceModel + ?Sized>(
     x: &State,
     u: &Controls,
 ) -> Result<Evaluation> {
-    evaluate_with(veh, model, x, u, true)
+    evaluate_with(veh, model, x, u, Extras::All)
 }
 
-/// [`evaluate`]; `full` false leaves `heating_w_m2` and `angles.sigma_rad` at 0 (neither enters a
-/// derivative: the power law of the heating costs two `powf`, σ an `atan2`, and the equations
-/// use σ only through its sine and cosine, which come from the DCM), for [`derivatives`] and the
-/// integration stages of
+/// Which outputs of [`evaluate_with`] beyond the derivatives are computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Extras {
+    /// Everything (as [`evaluate`]).
+    All,
+    /// The heating rate but not σ (σ's `atan2` serves only the log).
+    Heating,
+    /// Neither the heating rate nor σ: the derivatives (and the rest, which comes for free).
+    None,
+}
+
+/// [`evaluate`]; `extras` other than [`Extras::All`] leave `angles.sigma_rad` at 0, and
+/// [`Extras::None`] `heating_w_m2` too (neither enters a derivative: the power law of the heating
+/// costs a `powf`, σ an `atan2`, and the equations use σ only through its sine and cosine, which
+/// come from the DCM), for [`derivatives`] and the steps and integration stages of
 /// [`crate::simulate::simulate`]. Always inlined: a caller that keeps only some of the fields
 /// (the integration stages keep the derivatives and the fuel flow) neither computes nor copies
 /// the rest.
@@ -604,11 +625,11 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     model: &M,
     x: &State,
     u: &Controls,
-    full: bool,
+    extras: Extras,
 ) -> Result<Evaluation> {
     let atm = us76(x.altitude_m())?;
     let v = x.v_m_s;
-    let kin = kinematics(x, full);
+    let kin = kinematics(x, extras == Extras::All);
     let angles = kin.angles;
     let mach = v / atm.speed_of_sound_m_s;
     let qbar = 0.5 * atm.density_kg_m3 * v * v;
@@ -628,17 +649,23 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     let (ss, cs) = kin.sc_sigma;
     let (smu, cmu) = kin.sc_mu;
     let (schi, cchi) = kin.sc_chi;
-    let (slat, clat) = x.latitude_rad.sin_cos();
-    let tlat = slat / clat;
+    let (slat, clat) = sin_cos(x.latitude_rad);
+    // Six reciprocals serve the twelve quotients of Eqs. 18–29 (a division costs several
+    // multiplications; these are independent, so they overlap).
+    let (inv_m, inv_v, inv_r) = (1.0 / m, 1.0 / v, 1.0 / r);
+    let (inv_cmu, inv_clat, inv_cth) = (1.0 / cmu, 1.0 / clat, 1.0 / kin.sc_theta.1);
+    let inv_r2 = inv_r * inv_r;
+    let tlat = slat * inv_clat;
     // (18)–(23)
-    let vdot = (thrust * ca * cb - drag) / m - G_M_M3_S2 * smu / (r * r);
-    let mudot = (thrust * (ca * sb * ss + sa * cs) + lift * cs - side * ss) / (m * v)
-        - (G_M_M3_S2 - v * v * r) * cmu / (v * r * r);
-    let chidot = (thrust * (sa * ss - ca * sb * cs) + lift * ss + side * cs) / (m * v * cmu)
-        + v * cmu * tlat * schi / r;
+    let vdot = (thrust * ca * cb - drag) * inv_m - G_M_M3_S2 * smu * inv_r2;
+    let mudot = (thrust * (ca * sb * ss + sa * cs) + lift * cs - side * ss) * (inv_m * inv_v)
+        - (G_M_M3_S2 - v * v * r) * cmu * (inv_v * inv_r2);
+    let chidot = (thrust * (sa * ss - ca * sb * cs) + lift * ss + side * cs)
+        * (inv_m * inv_v * inv_cmu)
+        + v * cmu * tlat * schi * inv_r;
     let rdot = v * smu;
-    let londot = v * cmu * schi / (r * clat);
-    let latdot = v * cmu * cchi / r;
+    let londot = v * cmu * schi * (inv_r * inv_clat);
+    let latdot = v * cmu * cchi * inv_r;
     // (24)–(26)
     let c = &veh.inertia.c;
     let (p, q, rr) = (x.p_rad_s, x.q_rad_s, x.r_rad_s);
@@ -648,9 +675,9 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
     // (27)–(29), optionally relative to the rotating NED frame.
     let (pk, qk, rk) = if veh.transport_rate {
         let w_n = nalgebra::Vector3::new(
-            v * cmu * schi / r,
-            -v * cmu * cchi / r,
-            -v * cmu * schi * tlat / r,
+            v * cmu * schi * inv_r,
+            -v * cmu * cchi * inv_r,
+            -v * cmu * schi * tlat * inv_r,
         );
         let w_b = kin.c_bn * w_n;
         (p - w_b[0], q - w_b[1], rr - w_b[2])
@@ -658,10 +685,10 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
         (p, q, rr)
     };
     let (sphi, cphi) = kin.sc_phi;
-    let (sth, cth) = kin.sc_theta;
-    let phidot = pk + (rk * cphi + qk * sphi) * sth / cth;
+    let sth = kin.sc_theta.0;
+    let phidot = pk + (rk * cphi + qk * sphi) * sth * inv_cth;
     let thetadot = qk * cphi - rk * sphi;
-    let psidot = (rk * cphi + qk * sphi) / cth;
+    let psidot = (rk * cphi + qk * sphi) * inv_cth;
     Ok(Evaluation {
         xdot: State {
             v_m_s: vdot,
@@ -681,7 +708,7 @@ pub(crate) fn evaluate_with<M: ForceModel + ?Sized>(
         atmosphere: atm,
         mach,
         dynamic_pressure_pa: qbar,
-        heating_w_m2: if full {
+        heating_w_m2: if extras != Extras::None {
             veh.heating.rate_w_m2(atm.density_kg_m3, v)
         } else {
             0.0
@@ -704,7 +731,7 @@ pub fn derivatives<M: ForceModel + ?Sized>(
     x: &State,
     u: &Controls,
 ) -> Result<State> {
-    evaluate_with(veh, model, x, u, false).map(|e| e.xdot)
+    evaluate_with(veh, model, x, u, Extras::None).map(|e| e.xdot)
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! above the given maxima), `left_atmosphere` (US76 range). Samples go to a sink at the log rate
 //! (and at the stop), so a diverging run still logs up to where it diverged.
 
-use crate::eom::{Controls, Evaluation, State, Vehicle6Dof, evaluate, evaluate_with};
+use crate::eom::{Controls, Evaluation, Extras, State, Vehicle6Dof, aero_angles, evaluate_with};
 use crate::error::{Result, check_range};
 use crate::integrate::rk4_step_from;
 use crate::model::{ForceModel, Validity};
@@ -199,9 +199,9 @@ pub struct SimResult {
     pub steps: usize,
     /// Samples passed to the sink.
     pub samples: usize,
-    /// Largest |H − H0| seen at the samples \[m\].
+    /// Largest |H − H0| over every step (not only the logged samples) \[m\].
     pub max_altitude_deviation_m: f64,
-    /// Largest |V − V0| seen at the samples [m/s].
+    /// Largest |V − V0| over every step [m/s].
     pub max_speed_deviation_m_s: f64,
     /// Fuel used \[kg\].
     pub fuel_used_kg: f64,
@@ -332,7 +332,14 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
             }
         }
         let u = saturate(&validity, Controls::from_array(&u));
-        let e = match evaluate(veh, model, &x, &u) {
+        // σ (an `atan2`) serves only the log: steps off the log grid skip it.
+        let log_now = k % log_every == 0 || k == steps;
+        let extras = if log_now {
+            Extras::All
+        } else {
+            Extras::Heating
+        };
+        let mut e = match evaluate_with(veh, model, &x, &u, extras) {
             Ok(e) => e,
             Err(err) => {
                 res.status = SimStatus::LeftAtmosphere;
@@ -344,11 +351,15 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         res.t_end_s = t;
         res.final_state = x;
         res.fuel_used_kg = y[12];
-        if k % log_every == 0 || stop.is_some() || k == steps {
-            res.max_altitude_deviation_m = res
-                .max_altitude_deviation_m
-                .max((x.altitude_m() - h0).abs());
-            res.max_speed_deviation_m_s = res.max_speed_deviation_m_s.max((x.v_m_s - v0).abs());
+        res.max_altitude_deviation_m = res
+            .max_altitude_deviation_m
+            .max((x.altitude_m() - h0).abs());
+        res.max_speed_deviation_m_s = res.max_speed_deviation_m_s.max((x.v_m_s - v0).abs());
+        if log_now || stop.is_some() {
+            if !log_now {
+                // A stop off the log grid: its sample gets σ too.
+                e.angles = aero_angles(&x);
+            }
             sink(&Sample {
                 t_s: t,
                 state: x,
@@ -371,7 +382,7 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         // the same function at the same point, so the same bits as evaluating it again.
         let mut f = |_t: f64, z: &[f64; 13]| -> Result<[f64; 13]> {
             let xs = State::from_array(&std::array::from_fn(|i| z[i]));
-            Ok(stage(&evaluate_with(veh, model, &xs, &u, false)?))
+            Ok(stage(&evaluate_with(veh, model, &xs, &u, Extras::None)?))
         };
         match rk4_step_from(&mut f, t, &y, opts.dt_s, &stage(&e)) {
             Ok(yn) => y = yn,

@@ -44,6 +44,7 @@ pub mod atmosphere;
 pub mod cases;
 pub mod cone;
 mod error;
+pub mod fastmath;
 pub mod isentropic;
 pub mod normal_shock;
 pub mod oblique_shock;
