@@ -80,7 +80,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if ax <= std::f64::consts::FRAC_PI_4 {
         return sin_cos_kernel(x);
     }
-    if !(ax < SIN_COS_DIRECT_MAX) {
+    if ax >= SIN_COS_DIRECT_MAX || ax.is_nan() {
         return x.sin_cos();
     }
     let t = x * std::f64::consts::FRAC_2_PI + ROUND_SHIFT;
