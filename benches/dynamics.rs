@@ -6,11 +6,39 @@
 use ahv::dynamics::cases::PaperEquations;
 use ahv::dynamics::corridor::{CorridorOptions, corridor};
 use ahv::dynamics::eom::{Vehicle6Dof, VehicleOptions, derivatives};
+use ahv::dynamics::fit_model::model_inputs;
+use ahv::dynamics::model::{AirframeData, ForceCoefficients, ForceInputs, ForceModel, Validity};
 use ahv::dynamics::simulate::{OpenLoop, SimOptions, simulate};
 use ahv::dynamics::trim::{TrimOptions, trim};
 use ahv::fit::{Model, Readings};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
+
+/// A model file evaluated by its expression DAG even where it has the paper structure: what a
+/// model file with any other term structure costs.
+struct DagOnly<'a>(&'a Model);
+
+impl ForceModel for DagOnly<'_> {
+    fn coefficients(&self, x: &ForceInputs) -> ForceCoefficients {
+        let o = self.0.eval_dag(&model_inputs(x));
+        ForceCoefficients {
+            c_lift: o.c_lift,
+            c_drag: o.c_drag,
+            c_side: o.c_side,
+            c_roll: o.c_roll,
+            c_pitch: o.c_pitch,
+            c_yaw: o.c_yaw,
+            c_thrust: o.c_thrust,
+            fuel_flow_kg_s: o.fuel_flow,
+        }
+    }
+    fn airframe(&self) -> AirframeData {
+        self.0.airframe()
+    }
+    fn validity(&self) -> Validity {
+        ForceModel::validity(self.0)
+    }
+}
 
 fn benches(c: &mut Criterion) {
     let model = Model::paper(&Readings::default());
@@ -49,8 +77,22 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
-    // The same with the hand-coded Eqs. 2-13 (compiled code instead of the model file's
-    // expression graph): what a model costs beyond the equations of motion.
+    // The same model file through its expression DAG (the path of any other term structure).
+    let dag = DagOnly(&model);
+    g.bench_function("simulate_1s_at_1khz_dag", |b| {
+        b.iter(|| {
+            simulate(
+                &veh,
+                &dag,
+                black_box(&x0),
+                &mut OpenLoop(u0),
+                &opts,
+                &mut |_| Ok(()),
+            )
+            .unwrap()
+        })
+    });
+    // The same with the hand-coded Eqs. 2-13 and the paper's printed values (no model file).
     g.bench_function("simulate_1s_at_1khz_paper_equations", |b| {
         b.iter(|| {
             simulate(

@@ -73,7 +73,10 @@ fn model_eval(c: &mut Criterion) {
     };
     let xs = inputs(1000);
     let mut g = c.benchmark_group("fit/model_eval");
+    // The paper structure runs compiled code (`ahv_fit::kernel`); `paper_dag` is the same
+    // model through the generic expression DAG, the path of every other structure.
     g.bench_function("paper", |b| b.iter(|| m.eval(black_box(&x))));
+    g.bench_function("paper_dag", |b| b.iter(|| m.eval_dag(black_box(&x))));
     g.bench_function("fitted_extended", |b| b.iter(|| fitted.eval(black_box(&x))));
     g.throughput(Throughput::Elements(xs.len() as u64));
     g.bench_function("paper_1000_points", |b| {

@@ -37,6 +37,7 @@
 pub mod constrained;
 pub mod error;
 pub mod fitset;
+pub mod kernel;
 pub mod lstsq;
 pub mod model;
 pub mod paper;

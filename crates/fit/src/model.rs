@@ -23,6 +23,7 @@
 //! --bench dynamics -- rhs_fit_model`) about 0.37 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
 
 use crate::error::{Error, Result};
+use crate::kernel::PaperKernel;
 use crate::program::{Program, index_mask};
 use crate::terms::TermList;
 use serde::{Deserialize, Serialize};
@@ -534,6 +535,9 @@ pub struct Model {
     pub validity: Validity,
     coefficients: Coefficients,
     compiled: Compiled,
+    /// Compiled code for the paper's term structure, when the lists are that structure
+    /// ([`crate::kernel`]); [`Model::eval`] then runs it instead of the DAG.
+    kernel: Option<PaperKernel>,
 }
 
 /// The twelve coefficients compiled together (see the module docs).
@@ -651,6 +655,7 @@ impl Model {
             first += l.len();
         }
         let compiled = Compiled { program, rows };
+        let kernel = PaperKernel::new(&lists, coefficients.as_array().map(|c| &c.values[..]));
         Ok(Model {
             source: source.into(),
             description: String::new(),
@@ -660,6 +665,7 @@ impl Model {
             validity,
             coefficients,
             compiled,
+            kernel,
         })
     }
 
@@ -709,10 +715,29 @@ impl Model {
     /// Evaluates every coefficient and the totals at one point (no checks: values are finite
     /// for finite inputs inside the terms' domain, e.g. Mach ≥ 0 under a square root).
     ///
-    /// Runs the model's one expression DAG (see the module docs) and sums each coefficient
-    /// `Σ values[k] · term_k` in term order: the same bits as evaluating every term on its own.
+    /// A model with the paper's term structure (the built-in fit set's lists: the published
+    /// model and every fit with the built-in set) runs compiled code for that structure
+    /// ([`Self::uses_paper_kernel`]); any other runs [`Self::eval_dag`]. Both give the same bits
+    /// as evaluating every term on its own and summing in term order.
     #[inline]
     pub fn eval(&self, x: &ModelInputs) -> ModelOutputs {
+        match &self.kernel {
+            Some(k) => k.eval(x),
+            None => self.eval_dag(x),
+        }
+    }
+
+    /// Whether [`Self::eval`] runs the compiled code for the paper's term structure (see
+    /// [`crate::kernel`]) rather than the expression DAG.
+    pub fn uses_paper_kernel(&self) -> bool {
+        self.kernel.is_some()
+    }
+
+    /// [`Self::eval`] by the model's expression DAG whatever its structure (the generic path;
+    /// the same bits): runs the one DAG of all twelve lists (see the module docs) and sums each
+    /// coefficient `Σ values[k] · term_k` in term order.
+    #[inline]
+    pub fn eval_dag(&self, x: &ModelInputs) -> ModelOutputs {
         let vars = x.as_array();
         let c = &self.compiled;
         let v = c.program.with_values(&vars, |val| {

@@ -709,15 +709,20 @@ pub(crate) mod tests {
         }
     }
 
-    /// Asserts that [`Model::eval`] gives the bits of the per-term interpreter at `n` random
-    /// points (special values included).
+    /// Asserts that [`Model::eval`] (the paper-structure kernel where the model has that
+    /// structure) and [`Model::eval_dag`] give the bits of the per-term interpreter at `n`
+    /// random points (special values included).
     pub(crate) fn assert_bit_identical(m: &Model, what: &str, n: usize, seed: u64) {
         let mut rng = Rng(seed);
         for i in 0..n {
             let x = inputs(&mut rng);
             let want = reference_eval(m, &x);
-            let got = bits(&m.eval(&x));
-            assert_eq!(got, want, "{what}, point {i}: {x:?}");
+            assert_eq!(bits(&m.eval(&x)), want, "{what}, point {i}: {x:?}");
+            assert_eq!(
+                bits(&m.eval_dag(&x)),
+                want,
+                "{what} (DAG), point {i}: {x:?}"
+            );
         }
     }
 
@@ -764,8 +769,12 @@ pub(crate) mod tests {
     fn fitted_models_match_the_interpreter_bit_for_bit() {
         let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
         for seed in 0..4 {
-            assert_bit_identical(&model_of(&ext, seed), "extended fit set", 3000, 100 + seed);
+            let extended = model_of(&ext, seed);
+            assert!(!extended.uses_paper_kernel());
+            assert_bit_identical(&extended, "extended fit set", 3000, 100 + seed);
             let base = model_of(&FitSet::builtin(), seed);
+            // The built-in set is the paper structure: this runs the compiled kernel.
+            assert!(base.uses_paper_kernel());
             assert_bit_identical(&base, "built-in fit set", 3000, 200 + seed);
         }
     }
