@@ -4,9 +4,9 @@
 //! in reading "B" of `paper-model.md`) are the structure of the published model
 //! ([`crate::Model::paper`] with the default readings) and of every `ahv fit` run with the
 //! built-in set. For a model whose lists are exactly these (the parsed expressions compared, so
-//! spacing does not matter), [`crate::Model::eval`] runs [`PaperKernel::eval`]: the 79 terms
+//! spacing does not matter), [`crate::Model::eval`] runs the kernel here: the 79 terms
 //! written out as Rust, with the model's own coefficient values. Every other model runs the
-//! expression DAG of [`crate::program`].
+//! expression DAG ([`crate::Model::eval_dag`]).
 //!
 //! **The same bits as the DAG and the per-term interpreter.** Each term is computed by the
 //! operations the interpreter performs (`x^2` as `x·x` and `x^3` as `x·(x·x)`, which is what
