@@ -6,7 +6,9 @@
 //! `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`.
 //! Terms are compiled once when the model is built or loaded; [`Model::eval`] does no string work.
 //!
-//! Evaluation: [`Model::new`] compiles all twelve term lists into **one** expression DAG with
+//! Evaluation: a model with the paper's term structure (the lists of the built-in fit set: the
+//! published model and every fit with the built-in set) runs compiled code for that structure
+//! ([`crate::kernel`], the same bits; ≈ 45 ns a call). For any structure, [`Model::new`] compiles all twelve term lists into **one** expression DAG with
 //! common subexpressions merged (hash-consing; the crate-private `program` module), so that
 //! `cos(beta_deg)`, `mach*cos(beta_deg)`, `alpha_deg^2`, `de1_deg+de2_deg` and the like are
 //! computed once per call however many terms and coefficients use them: the extended fit set

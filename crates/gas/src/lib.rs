@@ -14,6 +14,7 @@
 //! | [`cone`] | Taylor–Maccoll sharp cone; per-Mach Cp table | RK4 shooting on the shock angle; table 1e-4; below ≈0.05° slender-body theory |
 //! | [`rayleigh`] | Tt/Tt*, p/p*, T/T*, pt/pt*; heat addition | closed-form quadratic for M2; choking = status |
 //! | [`atmosphere`] | US76 | see that module |
+//! | [`fastmath`] | sin and cos together, inlined | Cody–Waite reduction + Taylor series; ≤ 1.5 ε against `std` (tested); `std` past 10⁶ rad |
 //!
 //! With ψ(M) = 1 + ½(γ−1)M²:
 //! - normal shock: M2² = ψ(M1)/(γM1² − ½(γ−1)), p02/p01 = (ρ2/ρ1)^{γ/(γ−1)}(p1/p2)^{1/(γ−1)};
