@@ -33,21 +33,21 @@
 //! - [`cases`]: reference models and regression cases.
 //!
 //! ## Speed
-One simulated second at 1 kHz (RK4, 4 000 right-hand sides) is the bench `simulate_1s_at_1khz`
-(`cargo bench --bench dynamics`; figures in the README). What a right-hand side costs, and what
-was done about it (each measured before and after with `perf`):
-- the model: a model file with the paper's term structure runs compiled code
-  (`ahv_fit::kernel`, ≈ 45 ns a call), any other structure the expression DAG (≈ 150 ns);
-- trigonometry: the six `sin_cos` of φ, θ, ψ, μ, χ and the latitude are
-  [`ahv_gas::fastmath::sin_cos`] (inlined, so they overlap: ≈ 52 ns for the six against ≈ 90 ns
-  for libm's); α still takes libm's `atan2` and US76 libm's `pow` (hand-written versions of both
-  were measured slower);
-- the unit vectors of α and σ take one `sqrt` and one division each (not `hypot`), and the
-  twelve quotients of Eqs. 18–29 six reciprocals;
-- RK4's first stage is the step's own checked evaluation; the stages skip the heating law and σ,
-  and steps off the log grid skip σ.
-
-## Weak points
+//! One simulated second at 1 kHz (RK4, 4 000 right-hand sides) is the bench `simulate_1s_at_1khz`
+//! (`cargo bench --bench dynamics`; figures in the README). What a right-hand side costs, and what
+//! was done about it (each measured before and after with `perf`):
+//! - the model: a model file with the paper's term structure runs compiled code
+//!   (`ahv_fit::kernel`, ≈ 45 ns a call), any other structure the expression DAG (≈ 150 ns);
+//! - trigonometry: the six `sin_cos` of φ, θ, ψ, μ, χ and the latitude are
+//!   [`ahv_gas::fastmath::sin_cos`] (inlined, so they overlap: ≈ 52 ns for the six against ≈ 90 ns
+//!   for libm's); α still takes libm's `atan2` and US76 libm's `pow` (hand-written versions of both
+//!   were measured slower);
+//! - the unit vectors of α and σ take one `sqrt` and one division each (not `hypot`), and the
+//!   twelve quotients of Eqs. 18–29 six reciprocals;
+//! - RK4's first stage is the step's own checked evaluation; the stages skip the heating law and σ,
+//!   and steps off the log grid skip σ.
+//!
+//! ## Weak points
 //! Eqs. 27–29 omit the NED transport rate (as the paper; an option subtracts it). The fits have no
 //! rate damping, so the airframe is unstable (short period ≈ ±5.5 s⁻¹ at Table 6 point 1): open
 //! loop runs diverge within seconds by design.
