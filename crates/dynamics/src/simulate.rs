@@ -262,10 +262,8 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         fuel_used_kg: 0.0,
         detail: None,
     };
-    let check = |e: &Evaluation, x: &State| -> Option<(SimStatus, String)> {
-        if !x.is_finite() {
-            return Some((SimStatus::NonFinite, "a state is not finite".into()));
-        }
+    // The checks after the state's own (finite, above ground: at the top of the loop).
+    let check = |e: &Evaluation| -> Option<(SimStatus, String)> {
         let a = &e.angles;
         for (name, val, iv, deg) in [
             ("mach", e.mach, validity.mach, false),
@@ -347,7 +345,7 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
                 break;
             }
         };
-        let stop = check(&e, &x);
+        let stop = check(&e);
         res.t_end_s = t;
         res.final_state = x;
         res.fuel_used_kg = y[12];
