@@ -6,7 +6,7 @@
 use ahv::dynamics::cases::PaperEquations;
 use ahv::dynamics::corridor::{CorridorOptions, corridor};
 use ahv::dynamics::eom::{Vehicle6Dof, VehicleOptions, derivatives};
-use ahv::dynamics::fit_model::model_inputs;
+use ahv::dynamics::fit_model::{force_coefficients, model_inputs};
 use ahv::dynamics::model::{AirframeData, ForceCoefficients, ForceInputs, ForceModel, Validity};
 use ahv::dynamics::simulate::{OpenLoop, SimOptions, simulate};
 use ahv::dynamics::trim::{TrimOptions, trim};
@@ -20,17 +20,7 @@ struct DagOnly<'a>(&'a Model);
 
 impl ForceModel for DagOnly<'_> {
     fn coefficients(&self, x: &ForceInputs) -> ForceCoefficients {
-        let o = self.0.eval_dag(&model_inputs(x));
-        ForceCoefficients {
-            c_lift: o.c_lift,
-            c_drag: o.c_drag,
-            c_side: o.c_side,
-            c_roll: o.c_roll,
-            c_pitch: o.c_pitch,
-            c_yaw: o.c_yaw,
-            c_thrust: o.c_thrust,
-            fuel_flow_kg_s: o.fuel_flow,
-        }
+        force_coefficients(&self.0.eval_dag(&model_inputs(x)))
     }
     fn airframe(&self) -> AirframeData {
         self.0.airframe()

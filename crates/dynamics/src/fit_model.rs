@@ -3,7 +3,7 @@
 //! (`model_inputs`). Ranges missing from a model's validity block are unbounded.
 
 use crate::model::{AirframeData, ForceCoefficients, ForceInputs, ForceModel, Interval, Validity};
-use ahv_fit::{Model, ModelInputs};
+use ahv_fit::{Model, ModelInputs, ModelOutputs};
 
 /// The fit inputs (degrees, km) of dynamics inputs (radians, m).
 pub fn model_inputs(x: &ForceInputs) -> ModelInputs {
@@ -26,19 +26,23 @@ fn iv(r: Option<ahv_fit::model::Interval>, scale: f64) -> Interval {
     }
 }
 
+/// The totals the equations of motion use, from a model evaluation.
+pub fn force_coefficients(o: &ModelOutputs) -> ForceCoefficients {
+    ForceCoefficients {
+        c_lift: o.c_lift,
+        c_drag: o.c_drag,
+        c_side: o.c_side,
+        c_roll: o.c_roll,
+        c_pitch: o.c_pitch,
+        c_yaw: o.c_yaw,
+        c_thrust: o.c_thrust,
+        fuel_flow_kg_s: o.fuel_flow,
+    }
+}
+
 impl ForceModel for Model {
     fn coefficients(&self, x: &ForceInputs) -> ForceCoefficients {
-        let o = self.eval(&model_inputs(x));
-        ForceCoefficients {
-            c_lift: o.c_lift,
-            c_drag: o.c_drag,
-            c_side: o.c_side,
-            c_roll: o.c_roll,
-            c_pitch: o.c_pitch,
-            c_yaw: o.c_yaw,
-            c_thrust: o.c_thrust,
-            fuel_flow_kg_s: o.fuel_flow,
-        }
+        force_coefficients(&self.eval(&model_inputs(x)))
     }
 
     fn airframe(&self) -> AirframeData {
