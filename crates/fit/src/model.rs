@@ -23,7 +23,7 @@
 //! --bench dynamics -- rhs_fit_model`) about 0.37 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
 
 use crate::error::{Error, Result};
-use crate::program::{Program, index_mask};
+use crate::program::{Program, SMALL_SLOTS, index_mask};
 use crate::terms::TermList;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -541,9 +541,136 @@ pub struct Model {
 struct Compiled {
     /// Every term of the twelve lists, one list after the other, in one DAG.
     program: Program,
-    /// Row `j` holds the `j`-th term of every coefficient ([`COEFFICIENTS`] order); a list
-    /// shorter than the longest is padded with `1 · (−0)`, which adds nothing to any sum.
-    rows: Vec<TermRow>,
+    /// How the twelve sums read the term values.
+    sums: Sums,
+}
+
+/// The twelve sums `Σ values[k] · term_k`, each in its own term order.
+#[derive(Clone, Debug, PartialEq)]
+enum Sums {
+    /// A small program ([`Program::is_small`]): pairs of coefficients side by side.
+    Pairs(PairSums),
+    /// A bigger program: row `j` holds the `j`-th term of every coefficient ([`COEFFICIENTS`]
+    /// order); a list shorter than the longest is padded with `1 · (−0)`, which adds nothing to
+    /// any sum.
+    Rows(Vec<TermRow>),
+}
+
+/// The sums of a small program, two coefficients side by side (one SSE2 multiply and add per
+/// pair): the pairs `(0, 1), (2, 3), …` of [`COEFFICIENTS`], ordered by their longer term list,
+/// longest first. Row `j` holds the `j`-th terms of the pairs whose longer list has one (a
+/// shorter list padded with `1 · (−0)`, which adds nothing to a sum); row widths do not grow
+/// with `j`, so the rows of `p` pairs are consecutive, widest first, and each is a loop with
+/// its `p` accumulators in registers.
+#[derive(Clone, Debug, PartialEq)]
+struct PairSums {
+    /// The accumulator of each coefficient pair `(2i, 2i + 1)` ([`COEFFICIENTS`] order).
+    position: [u8; 6],
+    /// The pairs of every row, row after row.
+    pairs: Vec<Pair>,
+    /// `rows[p - 1]`: how many rows have `p` pairs.
+    rows: [usize; 6],
+}
+
+/// The `j`-th terms of two columns: values and the (byte) slots of the terms' values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Pair {
+    values: [f64; 2],
+    slots: [u8; 2],
+}
+
+impl PairSums {
+    /// The sums of `lists` (term slots from `slots`, one list after the other; the values
+    /// from `coefficients`; `pad` the slot of −0).
+    fn new(lists: &[TermList], coefficients: &Coefficients, slots: &[u32], pad: u32) -> PairSums {
+        let len: Vec<usize> = lists.iter().map(TermList::len).collect();
+        let mut first = [0usize; 12];
+        for i in 1..12 {
+            first[i] = first[i - 1] + len[i - 1];
+        }
+        // Coefficient pairs `(2i, 2i + 1)`, by their longer list, longest first (stable).
+        let long = |i: usize| len[2 * i].max(len[2 * i + 1]);
+        let mut order: [usize; 6] = std::array::from_fn(|i| i);
+        order.sort_by_key(|&i| std::cmp::Reverse(long(i)));
+        let values = coefficients.as_array().map(|c| &c.values);
+        // A small program's slots fit a byte (`Program::is_small`).
+        let byte = |s: u32| s as u8;
+        // The value and slot of term `j` of coefficient `c`, or the padding `1 · (−0)`.
+        let term = |c: usize, j: usize| {
+            if j < len[c] {
+                (values[c][j], byte(slots[first[c] + j]))
+            } else {
+                (1.0, byte(pad))
+            }
+        };
+        let mut pairs = Vec::new();
+        let mut rows = [0usize; 6];
+        for j in 0..len.iter().copied().max().unwrap_or(0) {
+            let width = order.iter().take_while(|&&i| long(i) > j).count();
+            for &i in &order[..width] {
+                let ((va, sa), (vb, sb)) = (term(2 * i, j), term(2 * i + 1, j));
+                pairs.push(Pair {
+                    values: [va, vb],
+                    slots: [sa, sb],
+                });
+            }
+            rows[width - 1] += 1;
+        }
+        let mut position = [0u8; 6];
+        for (k, &i) in order.iter().enumerate() {
+            position[i] = k as u8;
+        }
+        PairSums {
+            position,
+            pairs,
+            rows,
+        }
+    }
+
+    /// The twelve sums ([`COEFFICIENTS`] order) over the values of a small program.
+    #[inline(always)]
+    fn eval(&self, val: &[f64; SMALL_SLOTS]) -> [f64; 12] {
+        let mut acc = [[0.0f64; 2]; 6];
+        let rest = &self.pairs[..];
+        let rest = Self::rows::<6>(&mut acc, rest, self.rows[5], val);
+        let rest = Self::rows::<5>(&mut acc, rest, self.rows[4], val);
+        let rest = Self::rows::<4>(&mut acc, rest, self.rows[3], val);
+        let rest = Self::rows::<3>(&mut acc, rest, self.rows[2], val);
+        let rest = Self::rows::<2>(&mut acc, rest, self.rows[1], val);
+        Self::rows::<1>(&mut acc, rest, self.rows[0], val);
+        // A copy with constant indices (which keeps `acc` in registers in the loops), then the
+        // pairs back in coefficient order, 16 bytes at a time (a 16-byte load of two 8-byte
+        // stores would not be forwarded).
+        let mut flat = [[0.0; 2]; 8];
+        flat[..6].copy_from_slice(&acc);
+        let mut v = [[0.0; 2]; 6];
+        for (v, &k) in v.iter_mut().zip(&self.position) {
+            *v = flat[k as usize & 7];
+        }
+        let mut out = [0.0; 12];
+        out.copy_from_slice(v.as_flattened());
+        out
+    }
+
+    /// Adds the first `n` rows of `pairs`, `P` pairs each, to the first `P` pairs of sums;
+    /// returns the rest.
+    #[inline(always)]
+    fn rows<'a, const P: usize>(
+        acc: &mut [[f64; 2]; 6],
+        pairs: &'a [Pair],
+        n: usize,
+        val: &[f64; SMALL_SLOTS],
+    ) -> &'a [Pair] {
+        let (now, rest) = pairs.split_at(n * P);
+        let (rows, _) = now.as_chunks::<P>();
+        for row in rows {
+            for (s, p) in acc.iter_mut().zip(row) {
+                s[0] += p.values[0] * val[p.slots[0] as usize];
+                s[1] += p.values[1] * val[p.slots[1] as usize];
+            }
+        }
+        rest
+    }
 }
 
 /// The `j`-th term of each of the twelve coefficients: value and the slot of the term's value.
@@ -634,6 +761,31 @@ impl Model {
         )?;
         let slots = program.slots();
         let pad_slot = slots[slots.len() - 1];
+        let sums = if program.is_small() {
+            Sums::Pairs(PairSums::new(&lists, &coefficients, slots, pad_slot))
+        } else {
+            Sums::Rows(Self::rows(&lists, &coefficients, slots, pad_slot))
+        };
+        let compiled = Compiled { program, sums };
+        Ok(Model {
+            source: source.into(),
+            description: String::new(),
+            readings: BTreeMap::new(),
+            warnings: Vec::new(),
+            vehicle,
+            validity,
+            coefficients,
+            compiled,
+        })
+    }
+
+    /// The rows of [`Sums::Rows`].
+    fn rows(
+        lists: &[TermList],
+        coefficients: &Coefficients,
+        slots: &[u32],
+        pad_slot: u32,
+    ) -> Vec<TermRow> {
         let longest = lists.iter().map(TermList::len).max().unwrap_or(0);
         let mut rows = vec![
             TermRow {
@@ -650,17 +802,7 @@ impl Model {
             }
             first += l.len();
         }
-        let compiled = Compiled { program, rows };
-        Ok(Model {
-            source: source.into(),
-            description: String::new(),
-            readings: BTreeMap::new(),
-            warnings: Vec::new(),
-            vehicle,
-            validity,
-            coefficients,
-            compiled,
-        })
+        rows
     }
 
     /// The twelve coefficient models.
@@ -715,18 +857,30 @@ impl Model {
     pub fn eval(&self, x: &ModelInputs) -> ModelOutputs {
         let vars = x.as_array();
         let c = &self.compiled;
-        let v = c.program.with_values(&vars, |val| {
+        match &c.sums {
+            // `Sums::Pairs` only for a small program: never `None`.
+            Sums::Pairs(p) => c
+                .program
+                .with_small_values(&vars, |val| ModelOutputs::from_twelve(p.eval(val)))
+                .unwrap_or_default(),
+            Sums::Rows(rows) => ModelOutputs::from_twelve(Self::eval_rows(&c.program, rows, &vars)),
+        }
+    }
+
+    /// The twelve sums of a big program ([`Sums::Rows`]).
+    #[inline(never)]
+    fn eval_rows(program: &Program, rows: &[TermRow], vars: &[f64]) -> [f64; 12] {
+        program.with_values(vars, |val| {
             // Twelve independent sums, each in its own term order.
             let mask = index_mask(val.len());
             let mut s = [0.0; 12];
-            for row in &c.rows {
+            for row in rows {
                 for ((s, &w), &k) in s.iter_mut().zip(&row.values).zip(&row.slots) {
                     *s += w * val[k as usize & mask];
                 }
             }
             s
-        });
-        ModelOutputs::from_twelve(v)
+        })
     }
 
     /// [`Self::eval`] with checks: every input finite, every output finite (an error names the

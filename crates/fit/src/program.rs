@@ -356,7 +356,7 @@ fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
         .collect();
     let total = (0..n).filter(|&id| node(id).is_some()).count();
     let mut order = Vec::with_capacity(total);
-    let kinds = [Kind::Mul, Kind::Add, Kind::Sub, Kind::Div, Kind::Other];
+    let kinds = [Kind::Other, Kind::Mul, Kind::Add, Kind::Sub, Kind::Div];
     while order.len() < total {
         for kind in kinds {
             loop {
@@ -386,6 +386,10 @@ fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
 /// Slots of the per-thread scratch buffer of [`Program::with_values`] (a power of two).
 const SCRATCH_SLOTS: usize = 512;
 
+/// Slots of the buffer of a small program ([`Program::with_small_values`]): 256, so that a byte
+/// indexes it with no bounds check.
+pub(crate) const SMALL_SLOTS: usize = 256;
+
 thread_local! {
     /// The value buffer of [`Program::with_values`] for programs of up to `SCRATCH_SLOTS` slots:
     /// reused, never zeroed (every slot is written before it is read).
@@ -408,6 +412,9 @@ pub(crate) struct Program {
     runs: Vec<Run>,
     /// The slot of each term's value, in term order.
     slots: Vec<u32>,
+    /// The operand slots of each node as bytes (`[a, a]` for one operand), for a program of at most [`SMALL_SLOTS`] slots; empty for a
+    /// bigger one. A byte indexes a `[f64; SMALL_SLOTS]` buffer with no bounds check or mask.
+    small: Vec<[u8; 2]>,
 }
 
 impl Program {
@@ -458,7 +465,7 @@ impl Program {
             .iter()
             .map(|&(_, n)| n.map(|o| slot[o as usize]))
             .collect();
-        let args = nodes
+        let args: Vec<(u32, u32)> = nodes
             .iter()
             .map(|n| {
                 let (x, y) = n.operands();
@@ -475,6 +482,13 @@ impl Program {
                 }),
             }
         }
+        let len = base + nodes.len();
+        let small = if len <= SMALL_SLOTS {
+            // Every slot is below `len ≤ SMALL_SLOTS = 256`: each fits a byte.
+            args.iter().map(|&(a, b)| [a as u8, b as u8]).collect()
+        } else {
+            Vec::new()
+        };
         Ok(Program {
             n_vars,
             consts,
@@ -482,7 +496,14 @@ impl Program {
             args,
             runs,
             slots: roots.iter().map(|&r| slot[r as usize]).collect(),
+            small,
         })
+    }
+
+    /// True when the program fits [`SMALL_SLOTS`] slots: [`Self::with_small_values`] runs it.
+    #[inline]
+    pub(crate) fn is_small(&self) -> bool {
+        self.len() <= SMALL_SLOTS
     }
 
     /// Length of the value buffer [`Self::run`] fills.
@@ -563,6 +584,108 @@ impl Program {
         }
     }
 
+    /// [`Self::run`] for a small program ([`Self::is_small`]) into a buffer of
+    /// [`SMALL_SLOTS`] slots, every node an operation on byte-indexed slots (no mask, no bounds
+    /// check). Slots past [`Self::len`] may be overwritten (with variables).
+    #[inline(always)]
+    fn run_small(&self, vars: &[f64], buf: &mut [f64; SMALL_SLOTS]) {
+        debug_assert!(self.is_small());
+        let n_vars = self.n_vars;
+        if vars.len() <= SMALL_SLOTS {
+            // All of `vars` (a constant length when the caller's is): a variable past `n_vars`
+            // lands on a constant or node slot, written below, or past the program.
+            buf[..vars.len()].copy_from_slice(vars);
+            for s in buf.iter_mut().take(n_vars).skip(vars.len()) {
+                *s = 0.0;
+            }
+        } else {
+            buf[..n_vars].copy_from_slice(&vars[..n_vars]);
+        }
+        let base = n_vars + self.consts.len();
+        for (s, &c) in buf[n_vars..base].iter_mut().zip(&self.consts) {
+            *s = c;
+        }
+        let mut start = 0usize;
+        for run in &self.runs {
+            let end = run.end as usize;
+            let ops = &self.small[start..end];
+            // Node `k` of the run goes to slot `base + k` (below `len ≤ SMALL_SLOTS`: a byte).
+            let slots = base + start..;
+            match run.kind {
+                Kind::Mul => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] * buf[b as usize];
+                    }
+                }
+                Kind::Add => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] + buf[b as usize];
+                    }
+                }
+                Kind::Sub => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] - buf[b as usize];
+                    }
+                }
+                Kind::Div => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] / buf[b as usize];
+                    }
+                }
+                Kind::Other => {
+                    for (k, n) in slots.zip(&self.nodes[start..end]) {
+                        let v = n.apply(|i| buf[i as usize & (SMALL_SLOTS - 1)]);
+                        buf[k as u8 as usize] = v;
+                    }
+                }
+            }
+            start = end;
+        }
+    }
+
+    /// Runs a small program ([`Self::is_small`], else this returns `None`) at `vars` and hands
+    /// the values to `f` in a buffer of [`SMALL_SLOTS`] slots: the first [`Self::len`] are the
+    /// program's, the rest are stale (a term slot is below [`Self::len`], so a byte read by `f`
+    /// needs no bounds check).
+    ///
+    /// The buffer is this thread's scratch array (see [`Self::with_values`]); a nested call
+    /// uses a zeroed one on the stack.
+    #[inline]
+    pub(crate) fn with_small_values<R>(
+        &self,
+        vars: &[f64],
+        f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R,
+    ) -> Option<R> {
+        self.is_small().then(|| self.on_small(vars, f))
+    }
+
+    /// [`Self::with_small_values`] of a small program.
+    #[inline(always)]
+    fn on_small<R>(&self, vars: &[f64], f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R) -> R {
+        let mut f = Some(f);
+        let r = SCRATCH.try_with(|s| {
+            let mut buf = s.try_borrow_mut().ok()?;
+            let (small, _) = buf.split_first_chunk_mut::<SMALL_SLOTS>()?;
+            self.run_small(vars, small);
+            f.take().map(|f| f(small))
+        });
+        if let Ok(Some(r)) = r {
+            return r;
+        }
+        let Some(f) = f.take() else {
+            unreachable!("`f` is taken only by a call that returned")
+        };
+        self.small_on_stack(vars, f)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn small_on_stack<R>(&self, vars: &[f64], f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R) -> R {
+        let mut buf = [0.0f64; SMALL_SLOTS];
+        self.run_small(vars, &mut buf);
+        f(&buf)
+    }
+
     /// Runs the program at `vars` into a value buffer and hands the values to `f`: a slice of at
     /// least [`Self::len`] values, whose length is a power of two for a buffer of up to
     /// `SCRATCH_SLOTS` slots (see [`index_mask`]).
@@ -571,10 +694,21 @@ impl Program {
     /// fresh 64-slot stack array costs a 512-byte `memset`, 7 % of an evaluation of the paper
     /// model). Nothing stale is ever read: the variables and constants are copied in and every
     /// node is written before any node or term reads it (topological order), and `f` reads only
-    /// term slots. A nested call on the same thread (the scratch already borrowed) and programs
-    /// of more than `SCRATCH_SLOTS` slots use a fresh buffer instead, on the stack or the heap.
+    /// term slots. A small program ([`Self::is_small`]) runs as in [`Self::with_small_values`];
+    /// a nested call on the same thread (the scratch already borrowed) and programs of more
+    /// than `SCRATCH_SLOTS` slots use a fresh buffer instead, on the stack or the heap.
     #[inline]
     pub(crate) fn with_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
+        if self.is_small() {
+            self.on_small(vars, |buf| f(&buf[..]))
+        } else {
+            self.with_large_values(vars, f)
+        }
+    }
+
+    /// [`Self::with_values`] of a program of more than [`SMALL_SLOTS`] slots.
+    #[inline(never)]
+    fn with_large_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
         let n = self.len();
         let mut f = Some(f);
         if n <= SCRATCH_SLOTS {
@@ -592,22 +726,15 @@ impl Program {
         let Some(f) = f.take() else {
             unreachable!("`f` is taken only by a call that returned")
         };
-        if n <= 64 {
-            self.on_stack::<64, R>(vars, f)
-        } else if n <= 512 {
-            self.on_stack::<512, R>(vars, f)
+        if n <= SCRATCH_SLOTS {
+            let mut buf = [0.0f64; SCRATCH_SLOTS];
+            self.run_masked(vars, &mut buf, SCRATCH_SLOTS - 1);
+            f(&buf)
         } else {
             let mut buf = vec![0.0; n];
             self.run(vars, &mut buf);
             f(&buf)
         }
-    }
-
-    #[inline(always)]
-    fn on_stack<const N: usize, R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
-        let mut buf = [0.0f64; N];
-        self.run_masked(vars, &mut buf, N - 1);
-        f(&buf)
     }
 }
 
