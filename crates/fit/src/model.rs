@@ -665,8 +665,10 @@ impl PairSums {
         let (rows, _) = now.as_chunks::<P>();
         for row in rows {
             for (s, p) in acc.iter_mut().zip(row) {
-                s[0] += p.values[0] * val[p.slots[0] as usize];
-                s[1] += p.values[1] * val[p.slots[1] as usize];
+                // One 2-byte load, not two (loads are the bottleneck here).
+                let k = u16::from_le_bytes(p.slots);
+                s[0] += p.values[0] * val[usize::from(k as u8)];
+                s[1] += p.values[1] * val[usize::from((k >> 8) as u8)];
             }
         }
         rest

@@ -666,6 +666,9 @@ impl Program {
         let r = SCRATCH.try_with(|s| {
             let mut buf = s.try_borrow_mut().ok()?;
             let (small, _) = buf.split_first_chunk_mut::<SMALL_SLOTS>()?;
+            // Opaque to the optimiser: the nodes then address the buffer through a plain
+            // pointer rather than `fs`-relative (a few per cent faster on the paper model).
+            let small = std::hint::black_box(small);
             self.run_small(vars, small);
             f.take().map(|f| f(small))
         });
