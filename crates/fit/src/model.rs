@@ -807,6 +807,12 @@ impl Model {
         rows
     }
 
+    /// True when the model's program is small and [`Self::eval`] sums coefficient pairs.
+    #[cfg(test)]
+    pub(crate) fn runs_small(&self) -> bool {
+        matches!(self.compiled.sums, Sums::Pairs(_))
+    }
+
     /// The twelve coefficient models.
     pub fn coefficients(&self) -> &Coefficients {
         &self.coefficients

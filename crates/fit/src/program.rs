@@ -869,6 +869,48 @@ pub(crate) mod tests {
         .unwrap()
     }
 
+    /// A model with the term lists `lists` ([`COEFFICIENTS`] order) and random values.
+    fn model_with(lists: [Vec<String>; 12], seed: u64) -> Model {
+        let mut rng = Rng(seed);
+        let paper = Model::paper(&Readings::default());
+        let models = lists.map(|terms| {
+            let values = terms.iter().map(|_| rng.uniform(-2.0, 2.0)).collect();
+            CoefficientModel::new(terms, values, None)
+        });
+        Model::new(
+            "fit",
+            paper.vehicle.clone(),
+            paper.validity.clone(),
+            Coefficients::from_array(models),
+        )
+        .unwrap()
+    }
+
+    /// The pair sums with empty lists, one long list and odd lengths (pairs padded in either
+    /// lane), and the general path of a program of more than 256 slots.
+    #[test]
+    fn uneven_and_big_models_match_the_interpreter_bit_for_bit() {
+        let t = |s: &str| s.split(", ").map(String::from).collect::<Vec<_>>();
+        let mut lists: [Vec<String>; 12] = Default::default();
+        lists[1] = t(
+            "1, alpha_deg, mach*cos(beta_deg), sqrt(mach), phi*alpha_deg^3, \
+             de1_deg-de2_deg, dr_deg^2, altitude_km, mach^2, 1/mach, alpha_deg",
+        );
+        lists[4] = t("beta_deg, alpha_deg");
+        lists[7] = t("phi");
+        lists[10] = t("mach*alpha_deg, 1, cos(alpha_deg), sin(beta_deg), dr_deg/alpha_deg");
+        let m = model_with(lists.clone(), 5);
+        assert!(m.runs_small());
+        assert_bit_identical(&m, "uneven lists", 3000, 300);
+        // Two slots per term (a constant and a sum) past the first: over 256 in all.
+        lists[0] = (1..=150)
+            .map(|k| format!("(mach+{k}.5)*alpha_deg"))
+            .collect();
+        let m = model_with(lists, 6);
+        assert!(!m.runs_small());
+        assert_bit_identical(&m, "model of more than 256 slots", 1000, 301);
+    }
+
     #[test]
     fn paper_models_match_the_interpreter_bit_for_bit() {
         let mut readings = vec![Readings::default()];
