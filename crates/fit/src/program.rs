@@ -613,7 +613,16 @@ impl Program {
             let slots = base + start..;
             match run.kind {
                 Kind::Mul => {
-                    for (k, &[a, b]) in slots.zip(ops) {
+                    // Two nodes per iteration (half the loop overhead); the second may read the
+                    // first, which is stored before.
+                    let (twos, one) = ops.as_chunks::<2>();
+                    let mut k = base + start;
+                    for &[[a0, b0], [a1, b1]] in twos {
+                        buf[k as u8 as usize] = buf[a0 as usize] * buf[b0 as usize];
+                        buf[(k + 1) as u8 as usize] = buf[a1 as usize] * buf[b1 as usize];
+                        k += 2;
+                    }
+                    for &[a, b] in one {
                         buf[k as u8 as usize] = buf[a as usize] * buf[b as usize];
                     }
                 }
