@@ -12,15 +12,21 @@
 //! computed once per call however many terms and coefficients use them: the extended fit set
 //! (`data/fits_extended.toml`, 80 terms, some 250 interpreter steps) is 35 nodes, among them
 //! one `cos` and one `sqrt`, and the paper model (79 terms) 34. [`Model::eval`] runs the
-//! DAG into a small stack buffer, then forms the twelve sums `Σ values[k] · term_k` side by side,
-//! each in its own term order from 0 (a shorter list is padded with `1 · (−0)`, which leaves
-//! every sum unchanged). The results are bit-identical to evaluating each term on its own with
-//! [`crate::terms::CompiledTerm::eval`] and summing (tested on random points, special values
-//! included, for the paper model in each reading and for fitted term sets; a NaN result is a
-//! NaN either way). Measured (`cargo bench --bench fit -- model_eval`, shared 2-core box): one
-//! `eval` of the paper model or the extended fitted model about 150 ns, was 4.1–4.4 µs with a
-//! stack interpreter per term; the 6-DOF right-hand side with the paper model (`cargo bench
-//! --bench dynamics -- rhs_fit_model`) about 0.37 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
+//! DAG into the thread's scratch buffer, then forms the twelve sums `Σ values[k] · term_k`, each
+//! in its own term order from 0. For a small program (up to 256 slots, byte-indexed; the paper
+//! and fitted models are about 45) the coefficients go in pairs `(0, 1), (2, 3), …`, one SSE2
+//! multiply and add per pair and term, the pairs ordered by their longer list so that row `j`
+//! (the `j`-th terms) holds only the pairs that have one; a shorter list in a pair is padded
+//! with `1 · (−0)`, which leaves every sum unchanged. A bigger program sums all twelve side by
+//! side in rows, padded the same way. The results are bit-identical to evaluating each term on
+//! its own with [`crate::terms::CompiledTerm::eval`] and summing (tested on random points,
+//! special values included, for the paper model in each reading, for fitted term sets and for
+//! uneven and big lists; a NaN result is a NaN either way). Measured (`cargo bench --bench fit
+//! -- model_eval`, shared 2-core box, AMD EPYC Zen 1): one `eval` of the paper model or the
+//! extended fitted model about 120 ns (150 ns with all twelve sums side by side, `u32` slots
+//! and the calls scheduled last; 4.1–4.4 µs with a stack interpreter per term); the 6-DOF
+//! right-hand side with the paper model (`cargo bench --bench dynamics -- rhs_fit_model`) about
+//! 0.33 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
 
 use crate::error::{Error, Result};
 use crate::program::{Program, SMALL_SLOTS, index_mask};
@@ -643,13 +649,11 @@ impl PairSums {
         // stores would not be forwarded).
         let mut flat = [[0.0; 2]; 8];
         flat[..6].copy_from_slice(&acc);
-        let mut v = [[0.0; 2]; 6];
-        for (v, &k) in v.iter_mut().zip(&self.position) {
-            *v = flat[k as usize & 7];
-        }
-        let mut out = [0.0; 12];
-        out.copy_from_slice(v.as_flattened());
-        out
+        let g = |i: usize| flat[self.position[i] as usize & 7];
+        let [a, b, c, d, e, f] = [g(0), g(1), g(2), g(3), g(4), g(5)];
+        [
+            a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1], e[0], e[1], f[0], f[1],
+        ]
     }
 
     /// Adds the first `n` rows of `pairs`, `P` pairs each, to the first `P` pairs of sums;

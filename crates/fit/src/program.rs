@@ -14,10 +14,18 @@
 //! in order; a term is then just the slot of its root node ([`Program::slots`]). The nodes are
 //! ordered ([`schedule`]) into runs of one kind (products, sums, differences, quotients, the
 //! rest), and each run of arithmetic is one loop over operand pairs with no dispatch per node.
-//! [`Program::with_values`] runs into a per-thread scratch array of 512 slots (a power of two, so
-//! that masked indices, see [`index_mask`], need no bounds checks), reused and never zeroed:
-//! every slot a program reads it has written first. Only a nested call or a bigger program
-//! takes a fresh buffer (on the stack; on the heap past 512 slots).
+//! The rest (`cos`, `sqrt`, …) go first in each round of the schedule: they are the
+//! long-latency nodes, and what depends on them (`mach*cos(beta_deg)` and its products) is the
+//! critical path of an evaluation, so the independent products run while they complete.
+//!
+//! A **small** program, of at most [`SMALL_SLOTS`] = 256 slots (the paper model and the fitted
+//! ones are about 45), keeps its operand slots as bytes and runs in a `[f64; 256]` buffer
+//! ([`Program::with_small_values`]): a byte index needs no bounds check and no mask, and the
+//! product runs take two nodes per loop iteration. A bigger program keeps `u32` slots and runs
+//! into a per-thread scratch array of 512 slots (a power of two, so that masked indices, see
+//! [`index_mask`], need no bounds checks). Either buffer is this thread's scratch array, reused
+//! and never zeroed: every slot a program reads it has written first. Only a nested call or a
+//! program of more than 512 slots takes a fresh buffer (on the stack; on the heap past 512).
 //!
 //! **Bit-identical to the term interpreter** ([`crate::terms::CompiledTerm::eval`]): every node
 //! performs exactly the floating-point operation the interpreter performs, on the same operands
@@ -328,9 +336,11 @@ pub(crate) fn index_mask(len: usize) -> usize {
 }
 
 /// The nodes of `entries` (builder id and node) in evaluation order: a topological order that
-/// makes long runs of one kind. In rounds, for each kind in turn, it takes every node of that
-/// kind whose operands are computed, again and again while there are such nodes (a product of
-/// products joins the run of products); within a batch, by operation, then creation.
+/// makes long runs of one kind. In rounds, for each kind in turn (the rest first: the
+/// long-latency calls, see the module docs; then products, sums, differences, quotients), it
+/// takes every node of that kind whose operands are computed, again and again while there are
+/// such nodes (a product of products joins the run of products); within a batch, by operation,
+/// then creation.
 fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
     let n = entries.len();
     // Pending operand count and users of each entry.
