@@ -8,25 +8,31 @@
 //!
 //! Evaluation: a model with the paper's term structure (the lists of the built-in fit set: the
 //! published model and every fit with the built-in set) runs compiled code for that structure
-//! ([`crate::kernel`], the same bits; ≈ 45 ns a call). For any structure, [`Model::new`] compiles all twelve term lists into **one** expression DAG with
-//! common subexpressions merged (hash-consing; the crate-private `program` module), so that
-//! `cos(beta_deg)`, `mach*cos(beta_deg)`, `alpha_deg^2`, `de1_deg+de2_deg` and the like are
+//! ([`crate::kernel`], the same bits; ≈ 45 ns a call). For any structure, [`Model::new`]
+//! compiles all twelve term lists into **one** expression DAG with common subexpressions merged
+//! (hash-consing; the crate-private `program` module), so that `cos(beta_deg)`, `mach*cos(beta_deg)`, `alpha_deg^2`, `de1_deg+de2_deg` and the like are
 //! computed once per call however many terms and coefficients use them: the extended fit set
 //! (`data/fits_extended.toml`, 80 terms, some 250 interpreter steps) is 35 nodes, among them
-//! one `cos` and one `sqrt`, and the paper model (79 terms) 34. [`Model::eval`] runs the
-//! DAG into a small stack buffer, then forms the twelve sums `Σ values[k] · term_k` side by side,
-//! each in its own term order from 0 (a shorter list is padded with `1 · (−0)`, which leaves
-//! every sum unchanged). The results are bit-identical to evaluating each term on its own with
-//! [`crate::terms::CompiledTerm::eval`] and summing (tested on random points, special values
-//! included, for the paper model in each reading and for fitted term sets; a NaN result is a
-//! NaN either way). Measured (`cargo bench --bench fit -- model_eval`, shared 2-core box): one
-//! `eval` of the paper model or the extended fitted model about 150 ns, was 4.1–4.4 µs with a
-//! stack interpreter per term; the 6-DOF right-hand side with the paper model (`cargo bench
-//! --bench dynamics -- rhs_fit_model`) about 0.37 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
+//! one `cos` and one `sqrt`, and the paper model (79 terms) 34. [`Model::eval_dag`] runs the
+//! DAG into the thread's scratch buffer, then forms the twelve sums `Σ values[k] · term_k`, each
+//! in its own term order from 0. For a small program (up to 256 slots, byte-indexed; the paper
+//! and fitted models are about 45) the coefficients go in pairs `(0, 1), (2, 3), …`, one SSE2
+//! multiply and add per pair and term, the pairs ordered by their longer list so that row `j`
+//! (the `j`-th terms) holds only the pairs that have one; a shorter list in a pair is padded
+//! with `1 · (−0)`, which leaves every sum unchanged. A bigger program sums all twelve side by
+//! side in rows, padded the same way. The results are bit-identical to evaluating each term on
+//! its own with [`crate::terms::CompiledTerm::eval`] and summing (tested on random points,
+//! special values included, for the paper model in each reading, for fitted term sets and for
+//! uneven and big lists; a NaN result is a NaN either way). Measured (`cargo bench --bench fit
+//! -- model_eval`, shared 2-core box, AMD EPYC Zen 1): one `eval` of the paper model or the
+//! extended fitted model about 120 ns (150 ns with all twelve sums side by side, `u32` slots
+//! and the calls scheduled last; 4.1–4.4 µs with a stack interpreter per term); the 6-DOF
+//! right-hand side with the paper model (`cargo bench --bench dynamics -- rhs_fit_model`) about
+//! 0.33 µs, was 4.3 µs (hand-coded equations: 0.24 µs).
 
 use crate::error::{Error, Result};
 use crate::kernel::PaperKernel;
-use crate::program::{Program, index_mask};
+use crate::program::{Program, SMALL_SLOTS, index_mask};
 use crate::terms::TermList;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -547,9 +553,136 @@ pub struct Model {
 struct Compiled {
     /// Every term of the twelve lists, one list after the other, in one DAG.
     program: Program,
-    /// Row `j` holds the `j`-th term of every coefficient ([`COEFFICIENTS`] order); a list
-    /// shorter than the longest is padded with `1 · (−0)`, which adds nothing to any sum.
-    rows: Vec<TermRow>,
+    /// How the twelve sums read the term values.
+    sums: Sums,
+}
+
+/// The twelve sums `Σ values[k] · term_k`, each in its own term order.
+#[derive(Clone, Debug, PartialEq)]
+enum Sums {
+    /// A small program ([`Program::is_small`]): pairs of coefficients side by side.
+    Pairs(PairSums),
+    /// A bigger program: row `j` holds the `j`-th term of every coefficient ([`COEFFICIENTS`]
+    /// order); a list shorter than the longest is padded with `1 · (−0)`, which adds nothing to
+    /// any sum.
+    Rows(Vec<TermRow>),
+}
+
+/// The sums of a small program, two coefficients side by side (one SSE2 multiply and add per
+/// pair): the pairs `(0, 1), (2, 3), …` of [`COEFFICIENTS`], ordered by their longer term list,
+/// longest first. Row `j` holds the `j`-th terms of the pairs whose longer list has one (a
+/// shorter list padded with `1 · (−0)`, which adds nothing to a sum); row widths do not grow
+/// with `j`, so the rows of `p` pairs are consecutive, widest first, and each is a loop with
+/// its `p` accumulators in registers.
+#[derive(Clone, Debug, PartialEq)]
+struct PairSums {
+    /// The accumulator of each coefficient pair `(2i, 2i + 1)` ([`COEFFICIENTS`] order).
+    position: [u8; 6],
+    /// The pairs of every row, row after row.
+    pairs: Vec<Pair>,
+    /// `rows[p - 1]`: how many rows have `p` pairs.
+    rows: [usize; 6],
+}
+
+/// The `j`-th terms of two columns: values and the (byte) slots of the terms' values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Pair {
+    values: [f64; 2],
+    slots: [u8; 2],
+}
+
+impl PairSums {
+    /// The sums of `lists` (term slots from `slots`, one list after the other; the values
+    /// from `coefficients`; `pad` the slot of −0).
+    fn new(lists: &[TermList], coefficients: &Coefficients, slots: &[u32], pad: u32) -> PairSums {
+        let len: Vec<usize> = lists.iter().map(TermList::len).collect();
+        let mut first = [0usize; 12];
+        for i in 1..12 {
+            first[i] = first[i - 1] + len[i - 1];
+        }
+        // Coefficient pairs `(2i, 2i + 1)`, by their longer list, longest first (stable).
+        let long = |i: usize| len[2 * i].max(len[2 * i + 1]);
+        let mut order: [usize; 6] = std::array::from_fn(|i| i);
+        order.sort_by_key(|&i| std::cmp::Reverse(long(i)));
+        let values = coefficients.as_array().map(|c| &c.values);
+        // A small program's slots fit a byte (`Program::is_small`).
+        let byte = |s: u32| s as u8;
+        // The value and slot of term `j` of coefficient `c`, or the padding `1 · (−0)`.
+        let term = |c: usize, j: usize| {
+            if j < len[c] {
+                (values[c][j], byte(slots[first[c] + j]))
+            } else {
+                (1.0, byte(pad))
+            }
+        };
+        let mut pairs = Vec::new();
+        let mut rows = [0usize; 6];
+        for j in 0..len.iter().copied().max().unwrap_or(0) {
+            let width = order.iter().take_while(|&&i| long(i) > j).count();
+            for &i in &order[..width] {
+                let ((va, sa), (vb, sb)) = (term(2 * i, j), term(2 * i + 1, j));
+                pairs.push(Pair {
+                    values: [va, vb],
+                    slots: [sa, sb],
+                });
+            }
+            rows[width - 1] += 1;
+        }
+        let mut position = [0u8; 6];
+        for (k, &i) in order.iter().enumerate() {
+            position[i] = k as u8;
+        }
+        PairSums {
+            position,
+            pairs,
+            rows,
+        }
+    }
+
+    /// The twelve sums ([`COEFFICIENTS`] order) over the values of a small program.
+    #[inline(always)]
+    fn eval(&self, val: &[f64; SMALL_SLOTS]) -> [f64; 12] {
+        let mut acc = [[0.0f64; 2]; 6];
+        let rest = &self.pairs[..];
+        let rest = Self::rows::<6>(&mut acc, rest, self.rows[5], val);
+        let rest = Self::rows::<5>(&mut acc, rest, self.rows[4], val);
+        let rest = Self::rows::<4>(&mut acc, rest, self.rows[3], val);
+        let rest = Self::rows::<3>(&mut acc, rest, self.rows[2], val);
+        let rest = Self::rows::<2>(&mut acc, rest, self.rows[1], val);
+        Self::rows::<1>(&mut acc, rest, self.rows[0], val);
+        // A copy with constant indices (which keeps `acc` in registers in the loops), then the
+        // pairs back in coefficient order, 16 bytes at a time (a 16-byte load of two 8-byte
+        // stores would not be forwarded).
+        let mut flat = [[0.0; 2]; 8];
+        flat[..6].copy_from_slice(&acc);
+        let g = |i: usize| flat[self.position[i] as usize & 7];
+        let [a, b, c, d, e, f] = [g(0), g(1), g(2), g(3), g(4), g(5)];
+        [
+            a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1], e[0], e[1], f[0], f[1],
+        ]
+    }
+
+    /// Adds the first `n` rows of `pairs`, `P` pairs each, to the first `P` pairs of sums;
+    /// returns the rest.
+    #[inline(always)]
+    fn rows<'a, const P: usize>(
+        acc: &mut [[f64; 2]; 6],
+        pairs: &'a [Pair],
+        n: usize,
+        val: &[f64; SMALL_SLOTS],
+    ) -> &'a [Pair] {
+        let (now, rest) = pairs.split_at(n * P);
+        let (rows, _) = now.as_chunks::<P>();
+        for row in rows {
+            for (s, p) in acc.iter_mut().zip(row) {
+                // One 2-byte load, not two (loads are the bottleneck here).
+                let k = u16::from_le_bytes(p.slots);
+                s[0] += p.values[0] * val[usize::from(k as u8)];
+                s[1] += p.values[1] * val[usize::from((k >> 8) as u8)];
+            }
+        }
+        rest
+    }
 }
 
 /// The `j`-th term of each of the twelve coefficients: value and the slot of the term's value.
@@ -640,6 +773,33 @@ impl Model {
         )?;
         let slots = program.slots();
         let pad_slot = slots[slots.len() - 1];
+        let sums = if program.is_small() {
+            Sums::Pairs(PairSums::new(&lists, &coefficients, slots, pad_slot))
+        } else {
+            Sums::Rows(Self::rows(&lists, &coefficients, slots, pad_slot))
+        };
+        let compiled = Compiled { program, sums };
+        let kernel = PaperKernel::new(&lists, coefficients.as_array().map(|c| &c.values[..]));
+        Ok(Model {
+            source: source.into(),
+            description: String::new(),
+            readings: BTreeMap::new(),
+            warnings: Vec::new(),
+            vehicle,
+            validity,
+            coefficients,
+            compiled,
+            kernel,
+        })
+    }
+
+    /// The rows of [`Sums::Rows`].
+    fn rows(
+        lists: &[TermList],
+        coefficients: &Coefficients,
+        slots: &[u32],
+        pad_slot: u32,
+    ) -> Vec<TermRow> {
         let longest = lists.iter().map(TermList::len).max().unwrap_or(0);
         let mut rows = vec![
             TermRow {
@@ -656,19 +816,13 @@ impl Model {
             }
             first += l.len();
         }
-        let compiled = Compiled { program, rows };
-        let kernel = PaperKernel::new(&lists, coefficients.as_array().map(|c| &c.values[..]));
-        Ok(Model {
-            source: source.into(),
-            description: String::new(),
-            readings: BTreeMap::new(),
-            warnings: Vec::new(),
-            vehicle,
-            validity,
-            coefficients,
-            compiled,
-            kernel,
-        })
+        rows
+    }
+
+    /// True when the model's program is small and [`Self::eval_dag`] sums coefficient pairs.
+    #[cfg(test)]
+    pub(crate) fn runs_small(&self) -> bool {
+        matches!(self.compiled.sums, Sums::Pairs(_))
     }
 
     /// The twelve coefficient models.
@@ -742,18 +896,30 @@ impl Model {
     pub fn eval_dag(&self, x: &ModelInputs) -> ModelOutputs {
         let vars = x.as_array();
         let c = &self.compiled;
-        let v = c.program.with_values(&vars, |val| {
+        match &c.sums {
+            // `Sums::Pairs` only for a small program: never `None`.
+            Sums::Pairs(p) => c
+                .program
+                .with_small_values(&vars, |val| ModelOutputs::from_twelve(p.eval(val)))
+                .unwrap_or_default(),
+            Sums::Rows(rows) => ModelOutputs::from_twelve(Self::eval_rows(&c.program, rows, &vars)),
+        }
+    }
+
+    /// The twelve sums of a big program ([`Sums::Rows`]).
+    #[inline(never)]
+    fn eval_rows(program: &Program, rows: &[TermRow], vars: &[f64]) -> [f64; 12] {
+        program.with_values(vars, |val| {
             // Twelve independent sums, each in its own term order.
             let mask = index_mask(val.len());
             let mut s = [0.0; 12];
-            for row in &c.rows {
+            for row in rows {
                 for ((s, &w), &k) in s.iter_mut().zip(&row.values).zip(&row.slots) {
                     *s += w * val[k as usize & mask];
                 }
             }
             s
-        });
-        ModelOutputs::from_twelve(v)
+        })
     }
 
     /// [`Self::eval`] with checks: every input finite, every output finite (an error names the

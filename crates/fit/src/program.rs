@@ -14,10 +14,18 @@
 //! in order; a term is then just the slot of its root node ([`Program::slots`]). The nodes are
 //! ordered ([`schedule`]) into runs of one kind (products, sums, differences, quotients, the
 //! rest), and each run of arithmetic is one loop over operand pairs with no dispatch per node.
-//! [`Program::with_values`] runs into a per-thread scratch array of 512 slots (a power of two, so
-//! that masked indices, see [`index_mask`], need no bounds checks), reused and never zeroed:
-//! every slot a program reads it has written first. Only a nested call or a bigger program
-//! takes a fresh buffer (on the stack; on the heap past 512 slots).
+//! The rest (`cos`, `sqrt`, …) go first in each round of the schedule: they are the
+//! long-latency nodes, and what depends on them (`mach*cos(beta_deg)` and its products) is the
+//! critical path of an evaluation, so the independent products run while they complete.
+//!
+//! A **small** program, of at most [`SMALL_SLOTS`] = 256 slots (the paper model and the fitted
+//! ones are about 45), keeps its operand slots as bytes and runs in a `[f64; 256]` buffer
+//! ([`Program::with_small_values`]): a byte index needs no bounds check and no mask, and the
+//! product runs take two nodes per loop iteration. A bigger program keeps `u32` slots and runs
+//! into a per-thread scratch array of 512 slots (a power of two, so that masked indices, see
+//! [`index_mask`], need no bounds checks). Either buffer is this thread's scratch array, reused
+//! and never zeroed: every slot a program reads it has written first. Only a nested call or a
+//! program of more than 512 slots takes a fresh buffer (on the stack; on the heap past 512).
 //!
 //! **Bit-identical to the term interpreter** ([`crate::terms::CompiledTerm::eval`]): every node
 //! performs exactly the floating-point operation the interpreter performs, on the same operands
@@ -328,9 +336,11 @@ pub(crate) fn index_mask(len: usize) -> usize {
 }
 
 /// The nodes of `entries` (builder id and node) in evaluation order: a topological order that
-/// makes long runs of one kind. In rounds, for each kind in turn, it takes every node of that
-/// kind whose operands are computed, again and again while there are such nodes (a product of
-/// products joins the run of products); within a batch, by operation, then creation.
+/// makes long runs of one kind. In rounds, for each kind in turn (the rest first: the
+/// long-latency calls, see the module docs; then products, sums, differences, quotients), it
+/// takes every node of that kind whose operands are computed, again and again while there are
+/// such nodes (a product of products joins the run of products); within a batch, by operation,
+/// then creation.
 fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
     let n = entries.len();
     // Pending operand count and users of each entry.
@@ -356,7 +366,7 @@ fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
         .collect();
     let total = (0..n).filter(|&id| node(id).is_some()).count();
     let mut order = Vec::with_capacity(total);
-    let kinds = [Kind::Mul, Kind::Add, Kind::Sub, Kind::Div, Kind::Other];
+    let kinds = [Kind::Other, Kind::Mul, Kind::Add, Kind::Sub, Kind::Div];
     while order.len() < total {
         for kind in kinds {
             loop {
@@ -386,6 +396,10 @@ fn schedule(entries: &[Entry]) -> Vec<(usize, Node)> {
 /// Slots of the per-thread scratch buffer of [`Program::with_values`] (a power of two).
 const SCRATCH_SLOTS: usize = 512;
 
+/// Slots of the buffer of a small program ([`Program::with_small_values`]): 256, so that a byte
+/// indexes it with no bounds check.
+pub(crate) const SMALL_SLOTS: usize = 256;
+
 thread_local! {
     /// The value buffer of [`Program::with_values`] for programs of up to `SCRATCH_SLOTS` slots:
     /// reused, never zeroed (every slot is written before it is read).
@@ -408,6 +422,9 @@ pub(crate) struct Program {
     runs: Vec<Run>,
     /// The slot of each term's value, in term order.
     slots: Vec<u32>,
+    /// The operand slots of each node as bytes (`[a, a]` for one operand), for a program of at most [`SMALL_SLOTS`] slots; empty for a
+    /// bigger one. A byte indexes a `[f64; SMALL_SLOTS]` buffer with no bounds check or mask.
+    small: Vec<[u8; 2]>,
 }
 
 impl Program {
@@ -458,7 +475,7 @@ impl Program {
             .iter()
             .map(|&(_, n)| n.map(|o| slot[o as usize]))
             .collect();
-        let args = nodes
+        let args: Vec<(u32, u32)> = nodes
             .iter()
             .map(|n| {
                 let (x, y) = n.operands();
@@ -475,6 +492,13 @@ impl Program {
                 }),
             }
         }
+        let len = base + nodes.len();
+        let small = if len <= SMALL_SLOTS {
+            // Every slot is below `len ≤ SMALL_SLOTS = 256`: each fits a byte.
+            args.iter().map(|&(a, b)| [a as u8, b as u8]).collect()
+        } else {
+            Vec::new()
+        };
         Ok(Program {
             n_vars,
             consts,
@@ -482,7 +506,14 @@ impl Program {
             args,
             runs,
             slots: roots.iter().map(|&r| slot[r as usize]).collect(),
+            small,
         })
+    }
+
+    /// True when the program fits [`SMALL_SLOTS`] slots: [`Self::with_small_values`] runs it.
+    #[inline]
+    pub(crate) fn is_small(&self) -> bool {
+        self.len() <= SMALL_SLOTS
     }
 
     /// Length of the value buffer [`Self::run`] fills.
@@ -563,6 +594,120 @@ impl Program {
         }
     }
 
+    /// [`Self::run`] for a small program ([`Self::is_small`]) into a buffer of
+    /// [`SMALL_SLOTS`] slots, every node an operation on byte-indexed slots (no mask, no bounds
+    /// check). Slots past [`Self::len`] may be overwritten (with variables).
+    #[inline(always)]
+    fn run_small(&self, vars: &[f64], buf: &mut [f64; SMALL_SLOTS]) {
+        debug_assert!(self.is_small());
+        let n_vars = self.n_vars;
+        if vars.len() <= SMALL_SLOTS {
+            // All of `vars` (a constant length when the caller's is): a variable past `n_vars`
+            // lands on a constant or node slot, written below, or past the program.
+            buf[..vars.len()].copy_from_slice(vars);
+            for s in buf.iter_mut().take(n_vars).skip(vars.len()) {
+                *s = 0.0;
+            }
+        } else {
+            buf[..n_vars].copy_from_slice(&vars[..n_vars]);
+        }
+        let base = n_vars + self.consts.len();
+        for (s, &c) in buf[n_vars..base].iter_mut().zip(&self.consts) {
+            *s = c;
+        }
+        let mut start = 0usize;
+        for run in &self.runs {
+            let end = run.end as usize;
+            let ops = &self.small[start..end];
+            // Node `k` of the run goes to slot `base + k` (below `len ≤ SMALL_SLOTS`: a byte).
+            let slots = base + start..;
+            match run.kind {
+                Kind::Mul => {
+                    // Two nodes per iteration (half the loop overhead); the second may read the
+                    // first, which is stored before.
+                    let (twos, one) = ops.as_chunks::<2>();
+                    let mut k = base + start;
+                    for &[[a0, b0], [a1, b1]] in twos {
+                        buf[k as u8 as usize] = buf[a0 as usize] * buf[b0 as usize];
+                        buf[(k + 1) as u8 as usize] = buf[a1 as usize] * buf[b1 as usize];
+                        k += 2;
+                    }
+                    for &[a, b] in one {
+                        buf[k as u8 as usize] = buf[a as usize] * buf[b as usize];
+                    }
+                }
+                Kind::Add => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] + buf[b as usize];
+                    }
+                }
+                Kind::Sub => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] - buf[b as usize];
+                    }
+                }
+                Kind::Div => {
+                    for (k, &[a, b]) in slots.zip(ops) {
+                        buf[k as u8 as usize] = buf[a as usize] / buf[b as usize];
+                    }
+                }
+                Kind::Other => {
+                    for (k, n) in slots.zip(&self.nodes[start..end]) {
+                        let v = n.apply(|i| buf[i as usize & (SMALL_SLOTS - 1)]);
+                        buf[k as u8 as usize] = v;
+                    }
+                }
+            }
+            start = end;
+        }
+    }
+
+    /// Runs a small program ([`Self::is_small`], else this returns `None`) at `vars` and hands
+    /// the values to `f` in a buffer of [`SMALL_SLOTS`] slots: the first [`Self::len`] are the
+    /// program's, the rest are stale (a term slot is below [`Self::len`], so a byte read by `f`
+    /// needs no bounds check).
+    ///
+    /// The buffer is this thread's scratch array (see [`Self::with_values`]); a nested call
+    /// uses a zeroed one on the stack.
+    #[inline]
+    pub(crate) fn with_small_values<R>(
+        &self,
+        vars: &[f64],
+        f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R,
+    ) -> Option<R> {
+        self.is_small().then(|| self.on_small(vars, f))
+    }
+
+    /// [`Self::with_small_values`] of a small program.
+    #[inline(always)]
+    fn on_small<R>(&self, vars: &[f64], f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R) -> R {
+        let mut f = Some(f);
+        let r = SCRATCH.try_with(|s| {
+            let mut buf = s.try_borrow_mut().ok()?;
+            let (small, _) = buf.split_first_chunk_mut::<SMALL_SLOTS>()?;
+            // Opaque to the optimiser: the nodes then address the buffer through a plain
+            // pointer rather than `fs`-relative (a few per cent faster on the paper model).
+            let small = std::hint::black_box(small);
+            self.run_small(vars, small);
+            f.take().map(|f| f(small))
+        });
+        if let Ok(Some(r)) = r {
+            return r;
+        }
+        let Some(f) = f.take() else {
+            unreachable!("`f` is taken only by a call that returned")
+        };
+        self.small_on_stack(vars, f)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn small_on_stack<R>(&self, vars: &[f64], f: impl FnOnce(&[f64; SMALL_SLOTS]) -> R) -> R {
+        let mut buf = [0.0f64; SMALL_SLOTS];
+        self.run_small(vars, &mut buf);
+        f(&buf)
+    }
+
     /// Runs the program at `vars` into a value buffer and hands the values to `f`: a slice of at
     /// least [`Self::len`] values, whose length is a power of two for a buffer of up to
     /// `SCRATCH_SLOTS` slots (see [`index_mask`]).
@@ -571,10 +716,21 @@ impl Program {
     /// fresh 64-slot stack array costs a 512-byte `memset`, 7 % of an evaluation of the paper
     /// model). Nothing stale is ever read: the variables and constants are copied in and every
     /// node is written before any node or term reads it (topological order), and `f` reads only
-    /// term slots. A nested call on the same thread (the scratch already borrowed) and programs
-    /// of more than `SCRATCH_SLOTS` slots use a fresh buffer instead, on the stack or the heap.
+    /// term slots. A small program ([`Self::is_small`]) runs as in [`Self::with_small_values`];
+    /// a nested call on the same thread (the scratch already borrowed) and programs of more
+    /// than `SCRATCH_SLOTS` slots use a fresh buffer instead, on the stack or the heap.
     #[inline]
     pub(crate) fn with_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
+        if self.is_small() {
+            self.on_small(vars, |buf| f(&buf[..]))
+        } else {
+            self.with_large_values(vars, f)
+        }
+    }
+
+    /// [`Self::with_values`] of a program of more than [`SMALL_SLOTS`] slots.
+    #[inline(never)]
+    fn with_large_values<R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
         let n = self.len();
         let mut f = Some(f);
         if n <= SCRATCH_SLOTS {
@@ -592,22 +748,15 @@ impl Program {
         let Some(f) = f.take() else {
             unreachable!("`f` is taken only by a call that returned")
         };
-        if n <= 64 {
-            self.on_stack::<64, R>(vars, f)
-        } else if n <= 512 {
-            self.on_stack::<512, R>(vars, f)
+        if n <= SCRATCH_SLOTS {
+            let mut buf = [0.0f64; SCRATCH_SLOTS];
+            self.run_masked(vars, &mut buf, SCRATCH_SLOTS - 1);
+            f(&buf)
         } else {
             let mut buf = vec![0.0; n];
             self.run(vars, &mut buf);
             f(&buf)
         }
-    }
-
-    #[inline(always)]
-    fn on_stack<const N: usize, R>(&self, vars: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
-        let mut buf = [0.0f64; N];
-        self.run_masked(vars, &mut buf, N - 1);
-        f(&buf)
     }
 }
 
@@ -742,6 +891,48 @@ pub(crate) mod tests {
             Coefficients::from_array(models),
         )
         .unwrap()
+    }
+
+    /// A model with the term lists `lists` ([`COEFFICIENTS`] order) and random values.
+    fn model_with(lists: [Vec<String>; 12], seed: u64) -> Model {
+        let mut rng = Rng(seed);
+        let paper = Model::paper(&Readings::default());
+        let models = lists.map(|terms| {
+            let values = terms.iter().map(|_| rng.uniform(-2.0, 2.0)).collect();
+            CoefficientModel::new(terms, values, None)
+        });
+        Model::new(
+            "fit",
+            paper.vehicle.clone(),
+            paper.validity.clone(),
+            Coefficients::from_array(models),
+        )
+        .unwrap()
+    }
+
+    /// The pair sums with empty lists, one long list and odd lengths (pairs padded in either
+    /// lane), and the general path of a program of more than 256 slots.
+    #[test]
+    fn uneven_and_big_models_match_the_interpreter_bit_for_bit() {
+        let t = |s: &str| s.split(", ").map(String::from).collect::<Vec<_>>();
+        let mut lists: [Vec<String>; 12] = Default::default();
+        lists[1] = t(
+            "1, alpha_deg, mach*cos(beta_deg), sqrt(mach), phi*alpha_deg^3, \
+             de1_deg-de2_deg, dr_deg^2, altitude_km, mach^2, 1/mach, alpha_deg",
+        );
+        lists[4] = t("beta_deg, alpha_deg");
+        lists[7] = t("phi");
+        lists[10] = t("mach*alpha_deg, 1, cos(alpha_deg), sin(beta_deg), dr_deg/alpha_deg");
+        let m = model_with(lists.clone(), 5);
+        assert!(m.runs_small());
+        assert_bit_identical(&m, "uneven lists", 3000, 300);
+        // Two slots per term (a constant and a sum) past the first: over 256 in all.
+        lists[0] = (1..=150)
+            .map(|k| format!("(mach+{k}.5)*alpha_deg"))
+            .collect();
+        let m = model_with(lists, 6);
+        assert!(!m.runs_small());
+        assert_bit_identical(&m, "model of more than 256 slots", 1000, 301);
     }
 
     #[test]
