@@ -499,10 +499,17 @@ fn kinematics(x: &State, sigma: bool) -> Kinematics {
     let (schi, cchi) = sin_cos(x.chi_rad);
     let vn = nalgebra::Vector3::new(cmu * cchi, cmu * schi, -smu);
     let vb = c * vn;
-    let alpha = vb[2].atan2(vb[0]);
+    let (sa, ca) = unit(vb[2], vb[0]);
+    // α = atan2(w, u); where |α| < 30° and u > 0 the same angle is asin(sin α), which libm
+    // computes in about half the time of `atan2` and as accurately there (asin is
+    // well-conditioned for |x| ≤ ½).
+    let alpha = if ca > 0.0 && sa.abs() < 0.5 {
+        sa.asin()
+    } else {
+        vb[2].atan2(vb[0])
+    };
     let sb = vb[1].clamp(-1.0, 1.0);
     let beta = sb.asin();
-    let (sa, ca) = unit(vb[2], vb[0]);
     let cb = (1.0 - sb * sb).max(0.0).sqrt();
     let w12 = -sb * ca * c[(0, 2)] + cb * c[(1, 2)] - sb * sa * c[(2, 2)];
     let w22 = -sa * c[(0, 2)] + ca * c[(2, 2)];
@@ -880,6 +887,29 @@ mod tests {
             let y = State { phi_rad: p2, theta_rad: t2, psi_rad: s2, ..x };
             let b = aero_angles(&y);
             prop_assert!((b.alpha_rad - al).abs() < 1e-12 && (b.beta_rad - be).abs() < 1e-12);
+        }
+    }
+
+    proptest! {
+        /// α by asin(sin α) (|α| < 30°) or atan2 (elsewhere) equals atan2(w, u) of the body
+        /// velocity to a few ε, on both sides of the switch and in every quadrant (absolute near
+        /// α = 0: the two sides build the velocity with different `sin_cos`, std's here).
+        #[test]
+        fn alpha_equals_atan2_of_the_body_velocity(
+            alpha in -3.1f64..3.1, beta in -1.2f64..1.2, sigma in -3.0f64..3.0,
+            mu in -1.2f64..1.2, chi in -3.1f64..3.1,
+        ) {
+            let (phi, theta, psi) = attitude_from_aero(alpha, beta, sigma, mu, chi);
+            let x = State { v_m_s: 1000.0, mu_rad: mu, chi_rad: chi, radius_m: R_E_M + 1e4,
+                phi_rad: phi, theta_rad: theta, psi_rad: psi, ..State::default() };
+            let (smu, cmu) = mu.sin_cos();
+            let (sc, cc) = chi.sin_cos();
+            let vb = body_from_ned(phi, theta, psi)
+                * nalgebra::Vector3::new(cmu * cc, cmu * sc, -smu);
+            let want = vb[2].atan2(vb[0]);
+            let got = aero_angles(&x).alpha_rad;
+            prop_assert!((got - want).abs() <= 8.0 * f64::EPSILON * want.abs().max(1.0),
+                "{got} vs {want}");
         }
     }
 

@@ -40,8 +40,9 @@
 //!   (`ahv_fit::kernel`, ≈ 45 ns a call), any other structure the expression DAG (≈ 150 ns);
 //! - trigonometry: the six `sin_cos` of φ, θ, ψ, μ, χ and the latitude are
 //!   [`ahv_gas::fastmath::sin_cos`] (inlined, so they overlap: ≈ 52 ns for the six against ≈ 90 ns
-//!   for libm's); α still takes libm's `atan2` and US76 libm's `pow` (hand-written versions of both
-//!   were measured slower);
+//!   for libm's); α is libm's `asin` of sin α where |α| < 30° (shorter than `atan2` on the
+//!   critical path: ≈ 10 % of the simulated second), `atan2` elsewhere; US76 keeps libm's `pow`
+//!   (hand-written `atan2` and `exp`/`ln` were measured slower than libm's);
 //! - the unit vectors of α and σ take one `sqrt` and one division each (not `hypot`), and the
 //!   twelve quotients of Eqs. 18–29 six reciprocals;
 //! - RK4's first stage is the step's own checked evaluation; the stages skip the heating law and σ,
