@@ -877,20 +877,10 @@ pub(crate) mod tests {
 
     /// A model with the terms of `set` and random values (a fit's values are arbitrary numbers).
     fn model_of(set: &FitSet, seed: u64) -> Model {
-        let mut rng = Rng(seed);
-        let paper = Model::paper(&Readings::default());
-        let models = COEFFICIENTS.map(|name| {
-            let terms = set.get(name).unwrap().terms.clone();
-            let values = terms.iter().map(|_| rng.uniform(-2.0, 2.0)).collect();
-            CoefficientModel::new(terms, values, None)
-        });
-        Model::new(
-            "fit",
-            paper.vehicle.clone(),
-            paper.validity.clone(),
-            Coefficients::from_array(models),
+        model_with(
+            COEFFICIENTS.map(|name| set.get(name).unwrap().terms.clone()),
+            seed,
         )
-        .unwrap()
     }
 
     /// A model with the term lists `lists` ([`COEFFICIENTS`] order) and random values.
