@@ -457,8 +457,9 @@ pub struct AeroAngles {
     pub sigma_rad: f64,
 }
 
-/// The attitude and path trigonometry of a state, computed once per evaluation (six `sin_cos`,
-/// two `atan2`, the second only when σ itself is wanted, one `asin`): the DCM, the aerodynamic
+/// The attitude and path trigonometry of a state, computed once per evaluation (six
+/// [`sin_cos`], α by `asin` or `atan2`, β by `asin`, σ by `atan2` only when σ itself is
+/// wanted): the DCM, the aerodynamic
 /// angles and their sines and cosines, the latter from the DCM's own components rather than from
 /// the angles again.
 struct Kinematics {
