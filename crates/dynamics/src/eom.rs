@@ -459,9 +459,8 @@ pub struct AeroAngles {
 
 /// The attitude and path trigonometry of a state, computed once per evaluation (six
 /// [`sin_cos`], α by `asin` or `atan2`, β by `asin`, σ by `atan2` only when σ itself is
-/// wanted): the DCM, the aerodynamic
-/// angles and their sines and cosines, the latter from the DCM's own components rather than from
-/// the angles again.
+/// wanted): the DCM, the aerodynamic angles and their sines and cosines, the latter from the
+/// DCM's own components rather than from the angles again.
 struct Kinematics {
     c_bn: Matrix3<f64>,
     angles: AeroAngles,
