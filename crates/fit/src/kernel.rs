@@ -17,7 +17,8 @@
 //! random values on the built-in set, thousands of random points each) run through this kernel.
 //!
 //! Why: the 6-DOF simulation evaluates the model four times per RK4 step; on this structure the
-//! kernel takes ≈ 40 ns where the DAG takes ≈ 150 ns (`cargo bench --bench fit`, model_eval).
+//! kernel takes ≈ 46 ns where the DAG takes ≈ 130 ns (`cargo bench --bench fit -- model_eval`:
+//! `paper` and `paper_dag`).
 
 use crate::fitset::FitSet;
 use crate::model::{COEFFICIENTS, ModelInputs, ModelOutputs, VARIABLES};
