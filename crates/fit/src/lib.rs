@@ -12,6 +12,8 @@
 //!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`; the
 //!   twelve term lists are compiled into one DAG, so [`Model::eval`] computes each shared
 //!   subexpression once.
+//! - [`kernel`]: compiled code for the paper's term structure (the built-in fit set), which
+//!   [`Model::eval`] runs instead of the DAG when a model has that structure (the same bits).
 //! - [`paper`]: the paper's published model with its [`Readings`] switches.
 //! - [`lstsq`]: weighted least squares with faer (QR; SVD minimum norm when rank-deficient), RE
 //!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
