@@ -36,10 +36,6 @@ const KNOWN: &[(&str, &[&str])] = &[
         &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
     ),
     (
-        "crates/scramjet/src",
-        &["config", "dualmode", "engine", "inlet"],
-    ),
-    (
         "crates/fit/src",
         &[
             "fitset", "kernel", "model", "model2", "paper", "program", "rates", "terms",

@@ -130,7 +130,7 @@ pub struct EngineConfig {
     /// Marching steps of the dual-mode supersonic burner.
     pub dual_mode_steps: usize,
     /// Chemistry of the dual-mode burner (`complete` default, or `equilibrium_exit`).
-    pub burner_chemistry: crate::dualmode::BurnerChemistry,
+    pub burner_chemistry: crate::modes::BurnerChemistry,
     /// Internal-nozzle area ratio A_e/A_3; `None` → the geometry (cowl end vs afterbody line).
     pub nozzle_area_ratio: Option<f64>,
     /// External-nozzle law (`prandtl-meyer` default, `plume`).
@@ -173,7 +173,7 @@ impl Default for EngineConfig {
             isolator_length_m: None,
             fuel_temperature_k: 300.0,
             dual_mode_steps: 40,
-            burner_chemistry: crate::dualmode::BurnerChemistry::Complete,
+            burner_chemistry: crate::modes::BurnerChemistry::Complete,
             nozzle_area_ratio: None,
             nozzle_law: NozzleLaw::PrandtlMeyer,
             thrust_bookkeeping: ThrustBookkeeping::Internal,

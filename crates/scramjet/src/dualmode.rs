@@ -71,25 +71,11 @@
 //! criterion such as Waltrup & Billig's (AIAA J. 11(10), 1973) is not applied; the nozzle
 //! downstream expands with the exit's frozen γ held constant.
 
-use crate::engine::EngineMode;
+pub use crate::modes::{BurnerChemistry, EngineMode};
 use ahv_gas::equilibrium::equilibrium_tp;
 use ahv_gas::solve::newton_bracketed;
 use ahv_gas::thermo::{Mixture, N_SPECIES, Species, T_MAX_K, T_MIN_K};
 use serde::Serialize;
-
-/// Chemistry of the dual-mode burner (`burner_chemistry`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BurnerChemistry {
-    /// Complete combustion of the burnt fraction η_c to water along the whole burner.
-    Complete,
-    /// Complete combustion along the burner (the wall pressures of the march), and chemical
-    /// equilibrium of the exit state: its composition is the H2–air equilibrium (H2, O2, H2O,
-    /// OH, H, O, N2, NO; `ahv_gas::equilibrium`, 1 − η_c of the H2 frozen) at the exit's own
-    /// temperature and pressure, with the exit's mass, momentum and total enthalpy (formation
-    /// enthalpies included) conserved. The nozzle downstream expands frozen at that composition.
-    EquilibriumExit,
-}
 
 /// Why an engine does not start (serde words are the CLI's `unstart_reason`).
 #[derive(

@@ -7,6 +7,7 @@ use crate::dualmode::{DualModeInput, UnstartReason, dual_mode_duct};
 use crate::error::{Error, Problem, Result};
 use crate::geometry::EngineGeometry;
 use crate::inlet::inlet;
+pub use crate::modes::EngineMode;
 use crate::nozzle::{AfterbodyPressure, PlumeLaw, PrandtlMeyerLaw, internal_expansion};
 use ahv_gas::isentropic::{Branch, area_ratio, mach_from_area_ratio, p0_over_p, t0_over_t};
 use serde::Serialize;
@@ -47,29 +48,6 @@ impl EngineStatus {
             EngineStatus::Unstarted => "unstarted",
             EngineStatus::NoIgnition => "no_ignition",
             EngineStatus::OutOfRange => "out_of_range",
-        }
-    }
-}
-
-/// Combustion mode of a running engine (serde words are the CLI's `mode`).
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, serde::Deserialize,
-)]
-#[serde(rename_all = "snake_case")]
-pub enum EngineMode {
-    /// Supersonic combustion: the burner runs supersonic from entry to exit.
-    Scram,
-    /// Subsonic combustion behind a pre-combustion shock train in the isolator, with a thermal
-    /// throat at the burner exit (dual-mode operation, `combustor = "dual_mode"`).
-    Ram,
-}
-
-impl EngineMode {
-    /// The serde/CLI word.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            EngineMode::Scram => "scram",
-            EngineMode::Ram => "ram",
         }
     }
 }

@@ -130,6 +130,7 @@ pub mod engine;
 pub mod error;
 pub mod geometry;
 pub mod inlet;
+pub mod modes;
 pub mod nozzle;
 mod quadrature;
 pub mod sweep;
