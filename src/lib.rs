@@ -18,9 +18,11 @@
 //! simulation) as library calls, for the CLI, `ahv reproduce`, the wheel and design studies;
 //! [`study`] runs design studies on it (sampling, per-design metrics, chunks for resume).
 //! [`montecarlo`] flies seeded dispersed copies of a model with the nominal controller.
+//! [`export`] writes a model file as a JSBSim aircraft or as C99 (issue 24).
 //! [`io`] holds the one atomic file write that the front ends (CLI, Python wheel) share.
 
 pub mod config;
+pub mod export;
 pub mod io;
 pub mod montecarlo;
 pub mod operability;

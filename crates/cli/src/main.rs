@@ -9,6 +9,7 @@ mod cmd_atmosphere;
 mod cmd_config;
 mod cmd_dynamics;
 mod cmd_engine;
+mod cmd_export;
 mod cmd_fit;
 mod cmd_geometry;
 mod cmd_model;
@@ -66,6 +67,9 @@ enum Command {
     Simulate(cmd_dynamics::SimulateArgs),
     /// Reproduce the whole paper from the default vehicle into a report.
     Reproduce(cmd_reproduce::ReproduceArgs),
+    /// Export a model file: a JSBSim aircraft or C99 code.
+    #[command(subcommand)]
+    Export(cmd_export::ExportCommand),
     /// Design study: many vehicles (parameters by config path) through the pipeline, a table of metrics.
     Study(cmd_study::StudyArgs),
 }
@@ -86,6 +90,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => cmd_dynamics::run_simulate(a),
         Command::Reproduce(a) => cmd_reproduce::run(a),
         Command::Study(a) => cmd_study::run(a),
+        Command::Export(c) => cmd_export::run(c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

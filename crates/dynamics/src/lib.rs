@@ -72,6 +72,7 @@ pub mod eom;
 pub mod error;
 pub mod fit_model;
 pub mod integrate;
+pub mod jsbsim;
 pub mod linearize;
 pub mod lqr;
 pub mod mcap_log;

@@ -20,6 +20,8 @@
 //! - [`table`]: table models (`ahv-table/1`, [`TableModel`]): the databases flown by multilinear
 //!   interpolation over their axes, with holes where the engine produced no value.
 //! - [`any`]: [`AnyModel`], a model file of any of the three formats.
+//! - [`export`]: models that leave `ahv`: a model lowered to expression trees, written as C99
+//!   (`NAME.h`, `NAME.c`) or as JSBSim `<function>`s.
 //! - [`paper`]: the paper's published model with its [`Readings`] switches.
 //! - [`lstsq`]: weighted least squares with faer (QR; SVD minimum norm when rank-deficient), RE
 //!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
@@ -47,6 +49,7 @@
 pub mod any;
 pub mod constrained;
 pub mod error;
+pub mod export;
 pub mod fitset;
 pub mod kernel;
 pub mod lstsq;

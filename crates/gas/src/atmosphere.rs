@@ -119,6 +119,34 @@ fn layer_state(l: &Layer, dh: f64) -> (f64, f64) {
     }
 }
 
+/// One US76 layer: base geopotential altitude H_b \[m\], lapse rate L_b \[K/m\], base
+/// temperature T_b \[K\] and base pressure p_b \[Pa\] (the values [`us76`] uses, for exports
+/// that write the atmosphere out, e.g. as JSBSim functions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Us76Layer {
+    /// H_b \[m\] (geopotential).
+    pub base_geopotential_m: f64,
+    /// L_b \[K/m\].
+    pub lapse_rate_k_m: f64,
+    /// T_b \[K\].
+    pub base_temperature_k: f64,
+    /// p_b \[Pa\].
+    pub base_pressure_pa: f64,
+}
+
+/// The seven layers of [`us76`], lowest first.
+pub fn us76_layers() -> [Us76Layer; 7] {
+    std::array::from_fn(|k| {
+        let l = &LAYER_CONSTANTS[k];
+        Us76Layer {
+            base_geopotential_m: l.hb,
+            lapse_rate_k_m: l.lb,
+            base_temperature_k: l.tb,
+            base_pressure_pa: l.pb,
+        }
+    })
+}
+
 /// The atmosphere at one altitude (SI).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Atmosphere {

@@ -38,7 +38,7 @@ pub(crate) fn dynamics_error(e: ahv::dynamics::Error) -> PyErr {
 
 /// The `model` argument: an `ahv.Model`, a `str` (JSON text when it starts with `{`, else a
 /// path) or an `os.PathLike` path. Anything else is an `InputError` naming the argument.
-fn model_of(model: &Bound<'_, PyAny>) -> PyResult<AnyModel> {
+pub(crate) fn model_of(model: &Bound<'_, PyAny>) -> PyResult<AnyModel> {
     if let Ok(m) = model.cast::<PyModel>() {
         return Ok(m.get().model().clone());
     }

@@ -9,6 +9,7 @@ mod convert;
 mod dynamics;
 mod engine;
 mod errors;
+mod export;
 mod fit;
 mod gas;
 mod geometry;
@@ -40,5 +41,6 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     aero::register(m)?;
     engine::register(m)?;
     study::register(m)?;
+    export::register(m)?;
     Ok(())
 }

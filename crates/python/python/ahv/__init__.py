@@ -61,6 +61,9 @@ __all__ = [
     # --- scramjet ---
     "engine_point",
     "engine_sweep",
+    # --- export ---
+    "export_jsbsim",
+    "export_c",
     # --- design studies ---
     "study",
 ]

@@ -368,3 +368,23 @@ def _study_sensitivities(
     plan_json: str, values: Sequence[float], metrics: Sequence[str], fractions: Sequence[float]
 ) -> str:
     """Central-difference sensitivities (JSON, as `ahv study sensitivity`)."""
+
+# --- export (JSBSim aircraft, C99) ---
+__all__ += ["export_jsbsim", "export_c"]
+
+def export_jsbsim(
+    model: Model | str | PathLike[str],
+    out: str | PathLike[str],
+    *,
+    name: str = "ahv_model",
+    speed_m_s: float | None = None,
+    altitude_km: float | None = None,
+) -> dict[str, Any]:
+    """The JSBSim root folder of `ahv export jsbsim`; the keys of its --json report."""
+def export_c(
+    model: Model | str | PathLike[str],
+    out: str | PathLike[str],
+    *,
+    name: str = "ahv_model",
+) -> dict[str, Any]:
+    """`NAME.h` and `NAME.c` of `ahv export c`; {"header", "source", "name"}."""
