@@ -25,7 +25,8 @@
 //!   `aero/alpha-deg`, `aero/beta-deg`, the elevons δe1 = δe + δa and δe2 = δe − δa from
 //!   `fcs/elevator-pos-deg` and `fcs/aileron-pos-deg`, `fcs/rudder-pos-deg`,
 //!   `fcs/throttle-pos-norm` (δT), the altitude, and p̂ = p b/2V, q̂ = q c/2V, r̂ = r b/2V from
-//!   `velocities/{p,q,r}-aero-rad_sec` (body rates relative to the air: inertial here, see
+//!   the body rates relative to the local frame, as `ahv`'s (`ahv/frame/{p,q,r}-local-rad_sec`:
+//!   JSBSim's `velocities/{p,q,r}-aero-rad_sec` less the rotation of the local frame, see
 //!   below);
 //! - **the twelve coefficients** as functions ([`ahv_fit::export::jsbsim`]), the totals of
 //!   Eqs. 14–17 (`ahv/coefficients/c_lift` = c_lift_a + c_lift_e, ...), and the forces and
@@ -45,9 +46,13 @@
 //! paper's form without the transport rate); JSBSim's are relative to the planet (here
 //! inertial). The initial state is therefore written with `attitude_rate frame="LOCAL"`, from
 //! which JSBSim adds the rotation of the local frame: level flight over the sphere has
-//! q = −V/R in JSBSim (2.8e-4 rad/s nose-down at 1788 m/s) where `ahv` has q = 0. A rate term of
-//! an `ahv-model/2` model (`q_hat`) sees JSBSim's inertial rate, `ahv`'s sees the local one: at
-//! level trim they differ by c/2R in q̂ (2.9e-8 for the paper vehicle).
+//! q = −V/R in JSBSim (2.8e-4 rad/s nose-down at 1788 m/s) where `ahv` has q = 0. The rate
+//! terms of an `ahv-model/2` model (`q_hat`, ...) see the rates relative to the local frame in
+//! both codes, so that the exported aircraft is the model `ahv` flies (the rotation relative to
+//! the air would be the inertial one: q̂ differs by c/2R, 2.9e-8 for the paper vehicle). What
+//! remains different is Euler's equations: JSBSim's gyroscopic terms use the inertial rates,
+//! `ahv`'s (Eqs. 24–26) the local ones, a difference of order p·V/R that vanishes in
+//! longitudinal flight.
 
 use crate::eom::{Controls, State, body_from_ned};
 use ahv_fit::AnyModel;
@@ -491,18 +496,111 @@ fn input_functions(v: &ahv_fit::VehicleData, pad: &str) -> String {
         "ahv/inputs/phi",
         &prop("fcs/throttle-pos-norm"),
     );
-    for (hat, rate, len) in [
-        ("p_hat", "velocities/p-aero-rad_sec", v.b_m),
-        ("q_hat", "velocities/q-aero-rad_sec", v.c_m),
-        ("r_hat", "velocities/r-aero-rad_sec", v.b_m),
-    ] {
+    // The rotation of the local (NED) frame over the sphere, in NED axes [rad/s]
+    // (Stevens & Lewis 1.5-14a, as JSBSim's initialization uses it), and the body rates
+    // relative to it: ω_b/l = ω_b/e − C_bn ω_l/e, with C_bn = R1(φ) R2(θ) R3(ψ).
+    let (vn, ve) = (
+        prop("velocities/v-north-fps"),
+        prop("velocities/v-east-fps"),
+    );
+    let r = prop("position/radius-to-vehicle-ft");
+    function(
+        &mut s,
+        pad,
+        "ahv/frame/omega-north-rad_sec",
+        &op("quotient", &[ve.clone(), r.clone()]),
+    );
+    function(
+        &mut s,
+        pad,
+        "ahv/frame/omega-east-rad_sec",
+        &op("quotient", &[op("product", &[val(-1.0), vn]), r.clone()]),
+    );
+    function(
+        &mut s,
+        pad,
+        "ahv/frame/omega-down-rad_sec",
+        &op(
+            "quotient",
+            &[
+                op(
+                    "product",
+                    &[val(-1.0), ve, op("tan", &[prop("position/lat-gc-rad")])],
+                ),
+                r,
+            ],
+        ),
+    );
+    let trig = |f: &str, a: &str| op(f, &[prop(&format!("attitude/{a}-rad"))]);
+    let (sp, cp) = (trig("sin", "phi"), trig("cos", "phi"));
+    let (st, ct) = (trig("sin", "theta"), trig("cos", "theta"));
+    let (ss, cs) = (trig("sin", "psi"), trig("cos", "psi"));
+    let m = |a: &[&String]| {
+        op(
+            "product",
+            &a.iter().map(|x| (*x).clone()).collect::<Vec<_>>(),
+        )
+    };
+    let rows = [
+        [
+            m(&[&ct, &cs]),
+            m(&[&ct, &ss]),
+            op("product", &[val(-1.0), st.clone()]),
+        ],
+        [
+            op("difference", &[m(&[&sp, &st, &cs]), m(&[&cp, &ss])]),
+            op("sum", &[m(&[&sp, &st, &ss]), m(&[&cp, &cs])]),
+            m(&[&sp, &ct]),
+        ],
+        [
+            op("sum", &[m(&[&cp, &st, &cs]), m(&[&sp, &ss])]),
+            op("difference", &[m(&[&cp, &st, &ss]), m(&[&sp, &cs])]),
+            m(&[&cp, &ct]),
+        ],
+    ];
+    let omega = [
+        prop("ahv/frame/omega-north-rad_sec"),
+        prop("ahv/frame/omega-east-rad_sec"),
+        prop("ahv/frame/omega-down-rad_sec"),
+    ];
+    for ((axis, row), (hat, len)) in
+        ["p", "q", "r"]
+            .iter()
+            .zip(rows)
+            .zip([("p_hat", v.b_m), ("q_hat", v.c_m), ("r_hat", v.b_m)])
+    {
+        let transport = op(
+            "sum",
+            &row.iter()
+                .zip(&omega)
+                .map(|(c, w)| op("product", &[c.clone(), w.clone()]))
+                .collect::<Vec<_>>(),
+        );
+        function(
+            &mut s,
+            pad,
+            &format!("ahv/frame/{axis}-local-rad_sec"),
+            &op(
+                "difference",
+                &[prop(&format!("velocities/{axis}-aero-rad_sec")), transport],
+            ),
+        );
         function(
             &mut s,
             pad,
             &format!("ahv/inputs/{hat}"),
             &op(
                 "quotient",
-                &[op("product", &[prop(rate), val(0.5 * len)]), speed.clone()],
+                &[
+                    op(
+                        "product",
+                        &[
+                            prop(&format!("ahv/frame/{axis}-local-rad_sec")),
+                            val(0.5 * len),
+                        ],
+                    ),
+                    speed.clone(),
+                ],
             ),
         );
     }
