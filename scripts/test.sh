@@ -26,7 +26,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 VPY="$PWD/.venv/bin/python"
 "$VPY" -m pip install --quiet --upgrade pip
-"$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy cantera "dask[distributed]" openmdao meshio
+"$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy cantera "dask[distributed]" openmdao meshio jsbsim
 
 step "Python: pip install ./crates/python (PEP 517, maturin backend)"
 # The way a user installs it. pip builds the abi3 wheel through maturin in an isolated build
