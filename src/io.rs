@@ -8,6 +8,10 @@ use std::path::{Path, PathBuf};
 /// missing), flushed to disk, then renamed over `path`. An interrupted run never leaves a
 /// truncated file under the final name; on failure the temporary file is removed.
 ///
+/// A process killed between the two steps leaves its temporary `.NAME.tmp-PID`: the next write
+/// to the same path removes every such file of a process that no longer runs (on Linux, where
+/// `/proc/PID` tells; elsewhere they stay).
+///
 /// # Errors
 /// The I/O error of the step that failed, with the path involved in its message; an
 /// `InvalidInput` error when `path` names no file (`""`, `"dir/.."`).
@@ -26,6 +30,7 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         )
     })?;
     std::fs::create_dir_all(&dir).map_err(|e| with_path("creating folder", &dir, e))?;
+    remove_stale_temporaries(&dir, &name.to_string_lossy());
     let tmp = dir.join(format!(
         ".{}.tmp-{}",
         name.to_string_lossy(),
@@ -46,9 +51,56 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     })
 }
 
+/// Removes `dir/.NAME.tmp-PID` of every PID that is not a running process (Linux `/proc`);
+/// best effort: an error leaves the file.
+fn remove_stale_temporaries(dir: &Path, name: &str) {
+    if !Path::new("/proc/self").exists() {
+        return;
+    }
+    let prefix = format!(".{name}.tmp-");
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(pid) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else {
+            continue;
+        };
+        let Ok(pid) = pid.parse::<u32>() else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists() {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::atomic_write;
+
+    #[test]
+    #[cfg(target_os = "linux")]
+    fn stale_temporaries_of_dead_processes_go_on_the_next_write() {
+        let dir = std::env::temp_dir().join(format!("ahv-io-stale-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        // A process that ran and ended: its PID names no running process.
+        let mut child = std::process::Command::new("true").spawn().unwrap();
+        let dead = child.id();
+        child.wait().unwrap();
+        let stale = dir.join(format!(".x.csv.tmp-{dead}"));
+        // PID 1 always runs: its temporary is another writer's, in flight, and stays.
+        let live = dir.join(".x.csv.tmp-1");
+        let other = dir.join(format!(".y.csv.tmp-{dead}"));
+        for p in [&stale, &live, &other] {
+            std::fs::write(p, b"partial").unwrap();
+        }
+        atomic_write(&dir.join("x.csv"), b"done").unwrap();
+        assert!(!stale.exists(), "the dead process's temporary is left");
+        assert!(live.exists() && other.exists());
+        assert_eq!(std::fs::read(dir.join("x.csv")).unwrap(), b"done");
+        std::fs::remove_dir_all(&dir).ok();
+    }
 
     #[test]
     fn replaces_creates_folders_and_leaves_no_temporary() {

@@ -168,6 +168,49 @@ fn normals(rng: &mut ChaCha8Rng, n: usize) -> Vec<f64> {
     out
 }
 
+fn bad(field: &str, value: f64, allowed: &str) -> Error {
+    Error {
+        step: Step::Simulation,
+        cause: ahv_dynamics::Error::Invalid {
+            field: field.into(),
+            value,
+            allowed: allowed.into(),
+        }
+        .into(),
+    }
+}
+
+impl MonteCarloOptions {
+    /// Checks the options without running anything (front ends call it before they open a
+    /// file): runs 1 to 10 000, each σ finite in \[0, 1\], the simulation options
+    /// ([`ahv_dynamics::simulate::SimOptions::validate`]) and a commanded step's.
+    ///
+    /// # Errors
+    /// Step `simulation`, naming the field.
+    pub fn validate(&self) -> Result<()> {
+        if !(1..=10_000).contains(&self.runs) {
+            return Err(bad("monte_carlo runs", self.runs as f64, "1 to 10000"));
+        }
+        let s = self.sigma;
+        for (f, v) in [
+            ("sigma c_lift", s.c_lift),
+            ("sigma c_drag", s.c_drag),
+            ("sigma c_thrust", s.c_thrust),
+            ("sigma c_pitch", s.c_pitch),
+        ] {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(bad(f, v, "a finite value in [0, 1]"));
+            }
+        }
+        let wrap = Error::wrap(Step::Simulation);
+        self.sim.validate().map_err(wrap)?;
+        if let Control::Track(cmd) = self.control {
+            cmd.validate().map_err(Error::wrap(Step::Simulation))?;
+        }
+        Ok(())
+    }
+}
+
 /// The Monte Carlo of the module docs from the nominal trim `t` of `flight`, on the current
 /// rayon pool (results in run order, the same for any thread count). With `keep`, each run's
 /// logged (t, H, V) history is returned beside the report (for a dispersion plot).
@@ -182,29 +225,8 @@ pub fn monte_carlo(
     opts: &MonteCarloOptions,
     keep: bool,
 ) -> Result<(MonteCarloReport, Vec<History>)> {
-    let bad = |field: &str, value: f64, allowed: &str| Error {
-        step: Step::Simulation,
-        cause: ahv_dynamics::Error::Invalid {
-            field: field.into(),
-            value,
-            allowed: allowed.into(),
-        }
-        .into(),
-    };
-    if !(1..=10_000).contains(&opts.runs) {
-        return Err(bad("monte_carlo runs", opts.runs as f64, "1 to 10000"));
-    }
+    opts.validate()?;
     let s = opts.sigma;
-    for (f, v) in [
-        ("sigma c_lift", s.c_lift),
-        ("sigma c_drag", s.c_drag),
-        ("sigma c_thrust", s.c_thrust),
-        ("sigma c_pitch", s.c_pitch),
-    ] {
-        if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
-            return Err(bad(f, v, "a finite value in [0, 1]"));
-        }
-    }
     let (Some(x0), Some(u0)) = (t.state, t.controls) else {
         return Err(bad(
             "trim",

@@ -515,11 +515,12 @@ impl Study {
             }
             let domain = match (&p.range, &p.values) {
                 (Some(r), None) => {
-                    if r.len() != 2 || !r.iter().all(|x| x.is_finite()) || r[0] >= r[1] {
+                    // The width too: [-1e308, 1e308] is ordered, but high − low overflows.
+                    if r.len() != 2 || !(r[0] < r[1] && (r[1] - r[0]).is_finite()) {
                         bad(
                             &field("range"),
                             format!("{r:?}"),
-                            "[low, high] with finite low < high",
+                            "[low, high] with finite low < high and a finite width high - low",
                         );
                         None
                     } else {

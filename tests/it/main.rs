@@ -3,3 +3,4 @@
 mod issue_014_typed_reports;
 mod issue_017_any_model;
 mod issue_017_rate_damping;
+mod issue_028_hostile_input;

@@ -44,16 +44,29 @@ pub struct RefGeometry {
 impl RefGeometry {
     /// Checks that S, c and b are finite and > 0 and the reference point is finite.
     pub fn validate(&self) -> Result<()> {
-        for (name, v) in [("s_m2", self.s_m2), ("c_m", self.c_m), ("b_m", self.b_m)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::invalid(name, v, "finite and > 0"));
+        use ahv_geometry::bounds::{MAX_POSITION_M, REF_AREA_M2, REF_LENGTH_M, describe, within};
+        for (name, v, range) in [
+            ("s_m2", self.s_m2, REF_AREA_M2),
+            ("c_m", self.c_m, REF_LENGTH_M),
+            ("b_m", self.b_m, REF_LENGTH_M),
+        ] {
+            if !within(v, range) {
+                return Err(Error::invalid(
+                    name,
+                    ahv_geometry::bounds::readable(v),
+                    &describe(range),
+                ));
             }
         }
-        if !self.moment_ref_m.iter().all(|v| v.is_finite()) {
+        if !self
+            .moment_ref_m
+            .iter()
+            .all(|v| within(*v, [-MAX_POSITION_M, MAX_POSITION_M]))
+        {
             return Err(Error::invalid(
                 "moment_ref_m",
                 format!("{:?}", self.moment_ref_m.as_slice()),
-                "finite coordinates",
+                "finite coordinates within ±10000 m",
             ));
         }
         Ok(())

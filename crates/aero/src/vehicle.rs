@@ -235,6 +235,8 @@ pub struct StlSource {
     /// The triangles of every part, part by part (vertices of all parts, offset).
     surface: SurfaceMesh,
     reference: RefGeometry,
+    /// The caveats of the files read (`mesh NAME: ...`), in part order.
+    warnings: Vec<String>,
 }
 
 impl StlSource {
@@ -245,8 +247,10 @@ impl StlSource {
     /// [`StlSource::COMPONENT`].
     pub fn read(reader: impl std::io::Read, reference: RefGeometry) -> Result<Self> {
         reference.validate()?;
-        let mesh = read_stl(reader, Self::COMPONENT)?;
-        Ok(Self::from_mesh(&mesh, reference))
+        let (mesh, warnings) = read_stl(reader, Self::COMPONENT)?;
+        let mut s = Self::from_mesh(&mesh, reference);
+        s.warnings = warnings;
+        Ok(s)
     }
 
     /// All panels of `mesh` as one part named [`StlSource::COMPONENT`].
@@ -268,6 +272,7 @@ impl StlSource {
             return Err(Error::invalid("mesh", "no parts", "at least one STL part"));
         }
         let mut meshes = Vec::with_capacity(parts.len());
+        let mut warnings = Vec::new();
         for (name, reader) in parts {
             let ok = !name.is_empty()
                 && name
@@ -287,11 +292,22 @@ impl StlSource {
                     "a distinct name per part",
                 ));
             }
-            let mesh = read_stl(reader, &name)?;
+            let (mesh, w) = read_stl(reader, &name)?;
+            warnings.extend(w);
             meshes.push((name, mesh));
         }
         let refs: Vec<(String, &Mesh)> = meshes.iter().map(|(n, m)| (n.clone(), m)).collect();
-        Ok(Self::build(&refs, reference))
+        let mut s = Self::build(&refs, reference);
+        s.warnings = warnings;
+        Ok(s)
+    }
+
+    /// What the STL files were accepted with (one sentence each, naming the part): an open
+    /// surface (the count of its boundary edges), non-manifold or misoriented edges, zero-area
+    /// facets dropped ([`ahv_geometry::stl::StlReport::warnings`]). Empty for closed bodies;
+    /// the front ends print each on stderr and put them in their reports.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     fn build(parts: &[(String, &Mesh)], reference: RefGeometry) -> Self {
@@ -320,6 +336,7 @@ impl StlSource {
             parts: out,
             surface,
             reference,
+            warnings: Vec::new(),
         }
     }
 
@@ -342,19 +359,25 @@ impl StlSource {
     }
 }
 
-/// One STL file as a mesh; errors name the part.
-fn read_stl(mut reader: impl std::io::Read, part: &str) -> Result<Mesh> {
+/// One STL file as a mesh and its warnings (`mesh PART: ...`); errors name the part.
+fn read_stl(mut reader: impl std::io::Read, part: &str) -> Result<(Mesh, Vec<String>)> {
     let mut bytes = Vec::new();
     reader
         .read_to_end(&mut bytes)
         .map_err(|e| Error::invalid(&format!("mesh {part}"), e, "a readable STL file"))?;
-    ahv_geometry::stl::read(&bytes).map_err(|e| {
+    let (mesh, report) = ahv_geometry::stl::read_checked(&bytes).map_err(|e| {
         Error::invalid(
             &format!("mesh {part}"),
             e,
             "a closed binary or ASCII STL body",
         )
-    })
+    })?;
+    let warnings = report
+        .warnings()
+        .into_iter()
+        .map(|w| format!("mesh {part}: {w}"))
+        .collect();
+    Ok((mesh, warnings))
 }
 
 impl MeshSource for StlSource {

@@ -211,6 +211,19 @@ pub enum WallModel {
     },
 }
 
+/// The range of a fixed wall temperature \[K\]: 50 K (below it the Sutherland viscosity and
+/// the reference-temperature method leave their range; at 1e-300 K the friction is NaN) to
+/// 5000 K (above every material's melting point).
+pub const WALL_TEMPERATURE_K: [f64; 2] = [50.0, 5000.0];
+
+/// The range of the radiative-equilibrium emissivity ε: 0.01 (a polished metal is ~0.05; at
+/// ε → 0 the equilibrium wall temperature diverges) to 1 (a black body).
+pub const EMISSIVITY: [f64; 2] = [0.01, 1.0];
+
+/// The range of the transition criterion Re_θ/M_e: 1 (transition at once) to 1e5 (never, on
+/// any vehicle here); the literature's values are 100 to 1000.
+pub const TRANSITION_RE_THETA_OVER_MACH: [f64; 2] = [1.0, 1e5];
+
 /// The viscous model's settings.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViscousConfig {
@@ -255,32 +268,44 @@ impl ViscousConfig {
         }
         match self.wall {
             WallModel::FixedTemperature { t_wall_k } => {
-                if !(t_wall_k.is_finite() && t_wall_k > 0.0 && t_wall_k <= 5000.0) {
+                let [lo, hi] = WALL_TEMPERATURE_K;
+                if !(t_wall_k.is_finite() && (lo..=hi).contains(&t_wall_k)) {
                     return Err(Error::invalid(
                         "wall_temperature_k",
-                        t_wall_k,
-                        "> 0 and <= 5000",
+                        ahv_geometry::bounds::readable(t_wall_k),
+                        &format!("{lo} to {hi} K"),
                     ));
                 }
             }
             WallModel::RadiativeEquilibrium { emissivity } => {
-                if !(emissivity.is_finite() && emissivity > 0.0 && emissivity <= 1.0) {
-                    return Err(Error::invalid("emissivity", emissivity, "> 0 and <= 1"));
+                let [lo, hi] = EMISSIVITY;
+                if !(emissivity.is_finite() && (lo..=hi).contains(&emissivity)) {
+                    return Err(Error::invalid(
+                        "emissivity",
+                        ahv_geometry::bounds::readable(emissivity),
+                        &format!("{lo} to {hi}"),
+                    ));
                 }
             }
         }
         let k = self.transition_re_theta_over_mach;
-        if !(k.is_finite() && k > 0.0) {
+        let [lo, hi] = TRANSITION_RE_THETA_OVER_MACH;
+        if !(k.is_finite() && (lo..=hi).contains(&k)) {
             return Err(Error::invalid(
                 "transition_re_theta_over_mach",
-                k,
-                "finite and > 0",
+                ahv_geometry::bounds::readable(k),
+                &format!("{lo} to {hi}"),
             ));
         }
-        if let Some(r) = self.nose_radius_m
-            && !(r.is_finite() && r > 0.0)
-        {
-            return Err(Error::invalid("nose_radius_m", r, "finite and > 0"));
+        if let Some(r) = self.nose_radius_m {
+            let range = ahv_geometry::bounds::NOSE_RADIUS_M;
+            if !ahv_geometry::bounds::within(r, range) {
+                return Err(Error::invalid(
+                    "nose_radius_m",
+                    ahv_geometry::bounds::readable(r),
+                    &format!("{} to {} m", range[0], range[1]),
+                ));
+            }
         }
         Ok(())
     }

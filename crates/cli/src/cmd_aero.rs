@@ -131,7 +131,7 @@ pub(crate) struct ViscousArgs {
     /// Re_theta/M_e reaches --transition-re-theta-over-mach, turbulent after).
     #[arg(long, default_value = "transition", requires = "viscous")]
     boundary_layer: String,
-    /// With --viscous: a fixed wall temperature [K] (0 to 5000). Default: radiative
+    /// With --viscous: a fixed wall temperature [K] (50 to 5000). Default: radiative
     /// equilibrium with --emissivity.
     #[arg(
         long,
@@ -140,16 +140,16 @@ pub(crate) struct ViscousArgs {
         conflicts_with = "emissivity"
     )]
     wall_temperature_k: Option<f64>,
-    /// With --viscous: emissivity of the radiative-equilibrium wall (0 to 1; default 0.8).
+    /// With --viscous: emissivity of the radiative-equilibrium wall (0.01 to 1; default 0.8).
     #[arg(long, requires = "viscous", allow_hyphen_values = true)]
     emissivity: Option<f64>,
-    /// With --viscous: stagnation (nose) radius [m] for the stagnation heating. A vehicle
-    /// takes it from its configuration (nose_radius_m); with --mesh there is no stagnation
-    /// heating without it.
+    /// With --viscous: stagnation (nose) radius [m] for the stagnation heating (0.0001 to 10
+    /// m). A vehicle takes it from its configuration (nose_radius_m); with --mesh there is no
+    /// stagnation heating without it.
     #[arg(long, requires = "viscous", allow_hyphen_values = true)]
     nose_radius_m: Option<f64>,
     /// With --viscous --boundary-layer transition: the transition criterion Re_theta/M_e
-    /// (laminar momentum-thickness Reynolds number over the edge Mach number).
+    /// (laminar momentum-thickness Reynolds number over the edge Mach number; 1 to 1e5).
     #[arg(
         long,
         default_value_t = 200.0,
@@ -175,16 +175,18 @@ pub(crate) struct SourceArgs {
     /// A closed STL body (binary or ASCII, geometry frame: x aft, y starboard, z up, metres)
     /// instead of the vehicle: `--mesh FILE.stl` (one component named `mesh`), or
     /// `--mesh NAME=FILE.stl`, repeatable, one component per part (a CAD export keeps its
-    /// parts: `--mesh body=body.stl --mesh fin=fin.stl`).
+    /// parts: `--mesh body=body.stl --mesh fin=fin.stl`). A truncated or corrupt file or a
+    /// non-finite vertex is an error; an open surface runs with a warning on stderr and in the
+    /// report (`warnings`: its count of boundary edges), as do zero-area facets (dropped).
     #[arg(long, value_name = "[NAME=]FILE.stl")]
     mesh: Vec<String>,
-    /// With --mesh: reference area [m^2].
+    /// With --mesh: reference area [m^2] (0.0001 to 1e6).
     #[arg(long, default_value_t = 1.0, requires = "mesh")]
     sref: f64,
-    /// With --mesh: reference chord [m] (pitching moment).
+    /// With --mesh: reference chord [m] (pitching moment; 0.001 to 10000).
     #[arg(long, default_value_t = 1.0, requires = "mesh")]
     cref: f64,
-    /// With --mesh: reference span [m] (rolling and yawing moments).
+    /// With --mesh: reference span [m] (rolling and yawing moments; 0.001 to 10000).
     #[arg(long, default_value_t = 1.0, requires = "mesh")]
     bref: f64,
     /// With --mesh: moment reference point X,Y,Z [m] in the mesh frame.
@@ -526,6 +528,14 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
         }
         let source = StlSource::read_parts(readers, reference)
             .map_err(|e| input_error(format!("--mesh: {e}")))?;
+        // An open or degenerate surface runs, and says so: on stderr and in the report.
+        {
+            use std::io::Write as _;
+            let mut err = std::io::stderr().lock();
+            for w in source.warnings() {
+                let _ = writeln!(err, "warning: {w}");
+            }
+        }
         let mut config = AeroConfig::default();
         config.components.extend(methods);
         let laws = MethodLaws::new(&config, source.component_names())
@@ -541,6 +551,9 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
             },
             "aero": config,
         });
+        if !source.warnings().is_empty() {
+            description["warnings"] = serde_json::json!(source.warnings());
+        }
         if parts.len() > 1 || parts[0].0 != StlSource::COMPONENT {
             description["parts"] = source
                 .parts()
@@ -636,7 +649,11 @@ fn run_point(a: PointArgs) -> Result<()> {
     };
     let p = &report.point;
     if a.json {
-        return print_json(&serde_json::to_value(&report)?);
+        let mut v = serde_json::to_value(&report)?;
+        if let (Some(w), Some(m)) = (loaded.description.get("warnings"), v.as_object_mut()) {
+            m.insert("warnings".into(), w.clone());
+        }
+        return print_json(&v);
     }
     let mut t = String::new();
     let _ = writeln!(

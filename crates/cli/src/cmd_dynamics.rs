@@ -7,7 +7,7 @@ use crate::util::{
 };
 use ahv::dynamics::corridor::{
     CorridorCell, CorridorOptions, CorridorSummary, EngineOperability, boundaries,
-    corridor_point_with, corridor_with,
+    corridor_point_with,
 };
 use ahv::dynamics::eom::{HeatingModel, Vehicle6Dof, VehicleOptions};
 use ahv::dynamics::linearize::linearize;
@@ -47,8 +47,8 @@ pub(crate) struct VehicleArgs {
     /// the --heating-vehicle file.
     #[arg(long, value_enum, default_value_t = Heating::PowerLaw)]
     heating: Heating,
-    /// Nose radius [m] for --heating sutton-graves|fay-riddell (default 0.1 m); with
-    /// --heating vehicle it replaces the vehicle's.
+    /// Nose radius [m] for --heating sutton-graves|fay-riddell (0.0001 to 10; default 0.1 m);
+    /// with --heating vehicle it replaces the vehicle's.
     #[arg(long = "nose-radius-m")]
     nose_radius_m: Option<f64>,
     /// The vehicle file (`[vehicle]`, its `nose_radius_m`) of --heating vehicle, or `default`
@@ -79,11 +79,12 @@ enum Axes {
 fn load(v: &VehicleArgs) -> Result<(AnyModel, Vehicle6Dof)> {
     let model = AnyModel::load(&v.model)
         .map_err(|e| fit_error(e).context(v.model.display().to_string()))?;
+    let [r0, r1] = ahv::geometry::bounds::NOSE_RADIUS_M;
     if let Some(r) = v.nose_radius_m
-        && !(r.is_finite() && r > 0.0)
+        && !ahv::geometry::bounds::within(r, [r0, r1])
     {
         return Err(input_error(format!(
-            "--nose-radius-m {r}: must be a finite value > 0 m"
+            "--nose-radius-m {r}: allowed {r0} to {r1} m"
         )));
     }
     let rn = v.nose_radius_m.unwrap_or(0.1);
@@ -408,19 +409,30 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
         )),
     };
     let engine_dyn = engine.as_ref().map(|e| e as &dyn EngineOperability);
-    let pool = thread_pool(a.threads)?;
-    let pb = crate::util::progress_bar(speeds.len() as u64, "corridor");
-    let cells = pool
-        .install(|| corridor_with(&veh, &model, &speeds, &alts, &opts, engine_dyn))
-        .map_err(dyn_err)?;
-    pb.finish_and_clear();
-    atomic_write(&a.out, corridor_csv(&cells).as_bytes())?;
+    // The check points first: a bad one is an error before the grid runs or a file is written.
     let mut check_cells = Vec::new();
     for &(v, h) in &checks {
         check_cells.push(
             corridor_point_with(&veh, &model, v, h * 1000.0, &opts, engine_dyn).map_err(dyn_err)?,
         );
     }
+    let pool = thread_pool(a.threads)?;
+    let pb = crate::util::progress_bar(speeds.len() as u64, "corridor");
+    let cells = pool
+        .install(|| {
+            ahv::dynamics::corridor::corridor_with_progress(
+                &veh,
+                &model,
+                &speeds,
+                &alts,
+                &opts,
+                engine_dyn,
+                &|n| pb.inc(n as u64),
+            )
+        })
+        .map_err(dyn_err)?;
+    pb.finish_and_clear();
+    atomic_write(&a.out, corridor_csv(&cells).as_bytes())?;
     if let Some(p) = &a.plot {
         let svg = corridor_svg(&veh, &model, &cells, &speeds, &alts, &check_cells, &opts)?;
         atomic_write(p, svg.as_bytes())?;
@@ -875,7 +887,12 @@ pub(crate) fn simulate_to_files(
     let commands = tracking.clone();
     let mut history: Vec<HistoryRow> = Vec::new();
     let keep = plot.is_some();
+    // Progress in thousandths of the simulated duration, at each logged sample.
+    let pb = crate::util::progress_bar(1000, "simulate");
     let mut sink = |s: &ahv::dynamics::simulate::Sample| {
+        if opts.duration_s > 0.0 {
+            pb.set_position((1000.0 * (s.t_s / opts.duration_s).clamp(0.0, 1.0)) as u64);
+        }
         let cmd = commands.as_ref().map(|c| c.command(s.t_s));
         if let Some(c) = &cmd {
             log.write_command(c)?;
@@ -899,6 +916,7 @@ pub(crate) fn simulate_to_files(
         None => flight.simulate_from(t, control, opts, &mut sink),
     }
     .map_err(crate::util::pipeline_error)?;
+    pb.finish_and_clear();
     let summary = SimulationSummary {
         tracking: tracking.map(|c| c.report(&flight.vehicle, &res)),
         ..res.summary(t)
@@ -965,6 +983,46 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
         (ControllerKind::Lqr, None) => Control::Lqr,
         (ControllerKind::None, None) => Control::None,
     };
+    // Every option is checked before a file is opened: a failed run leaves none. The step's
+    // times are checked whether or not a step is commanded (a NaN is never silently unused).
+    opts.validate().map_err(dyn_err)?;
+    StepCommand {
+        altitude_step_m: a.altitude_step_m.unwrap_or(0.0),
+        speed_step_m_s: a.speed_step_m_s.unwrap_or(0.0),
+        step_time_s: a.step_time_s,
+        ramp_s: a.ramp_s,
+    }
+    .validate()
+    .map_err(dyn_err)?;
+    let mc_opts = a
+        .monte_carlo
+        .map(|runs| ahv::montecarlo::MonteCarloOptions {
+            runs,
+            seed: a.seed,
+            sigma: ahv::montecarlo::Dispersion {
+                c_lift: a.sigma_lift,
+                c_drag: a.sigma_drag,
+                c_thrust: a.sigma_thrust,
+                c_pitch: a.sigma_pitch,
+            },
+            control,
+            sim: opts.clone(),
+        });
+    if let Some(m) = &mc_opts {
+        m.validate().map_err(crate::util::pipeline_error)?;
+    }
+    // The Monte Carlo runs first: when it fails, no log of the nominal run is left either.
+    let mc = match mc_opts {
+        None => None,
+        Some(mc_opts) => {
+            let pool = thread_pool(a.threads)?;
+            let keep = a.dispersion_plot.is_some();
+            Some(
+                pool.install(|| ahv::montecarlo::monte_carlo(&flight, &t, &mc_opts, keep))
+                    .map_err(crate::util::pipeline_error)?,
+            )
+        }
+    };
     let res = simulate_to_files(
         &flight,
         &t,
@@ -974,33 +1032,11 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
         &a.out,
         a.plot.as_deref(),
     )?;
-    let mc = match a.monte_carlo {
-        None => None,
-        Some(runs) => {
-            let mc_opts = ahv::montecarlo::MonteCarloOptions {
-                runs,
-                seed: a.seed,
-                sigma: ahv::montecarlo::Dispersion {
-                    c_lift: a.sigma_lift,
-                    c_drag: a.sigma_drag,
-                    c_thrust: a.sigma_thrust,
-                    c_pitch: a.sigma_pitch,
-                },
-                control,
-                sim: opts.clone(),
-            };
-            let pool = thread_pool(a.threads)?;
-            let keep = a.dispersion_plot.is_some();
-            let (report, histories) = pool
-                .install(|| ahv::montecarlo::monte_carlo(&flight, &t, &mc_opts, keep))
-                .map_err(crate::util::pipeline_error)?;
-            if let Some(p) = &a.dispersion_plot {
-                atomic_write(p, dispersion_svg(&report, &histories)?.as_bytes())
-                    .with_context(|| format!("writing {}", p.display()))?;
-            }
-            Some(report)
-        }
-    };
+    if let (Some((report, histories)), Some(p)) = (&mc, &a.dispersion_plot) {
+        atomic_write(p, dispersion_svg(report, histories)?.as_bytes())
+            .with_context(|| format!("writing {}", p.display()))?;
+    }
+    let mc = mc.map(|(report, _)| report);
     if a.json {
         let mut v = to_json(&res)?;
         if let Value::Object(m) = &mut v {

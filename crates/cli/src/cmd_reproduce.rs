@@ -153,7 +153,7 @@ pub(crate) struct Step {
 /// Times the steps and turns a failure into "step NAME failed" (exit code 1).
 pub(crate) struct Clock {
     pub(crate) steps: Vec<Step>,
-    pub(crate) pb: indicatif::ProgressBar,
+    pub(crate) pb: crate::util::Progress,
 }
 
 impl Clock {
@@ -197,7 +197,7 @@ impl Clock {
     }
 
     pub(crate) fn step<T>(&mut self, name: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
-        self.pb.set_message(name.to_string());
+        self.pb.set_message(name);
         let t = Instant::now();
         let out = f().map_err(|e| anyhow!("step {name} failed: {e:#}"))?;
         self.steps.push(Step {

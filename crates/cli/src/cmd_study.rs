@@ -311,11 +311,12 @@ fn run_study(study_path: &Path, out: &Path, threads: Option<usize>) -> Result<()
             a.out.display()
         )));
     }
+    // No folder is made before the first chunk is computed: a study that fails before its
+    // first design leaves nothing (atomic_write creates the folder with the first chunk).
     let chunks_dir = a.out.join("chunks");
-    std::fs::create_dir_all(&chunks_dir)
-        .with_context(|| format!("creating {}", chunks_dir.display()))?;
     let plan = study.plan_json() + "\n";
     let plan_path = chunks_dir.join("plan.json");
+    let mut plan_written = true;
     match std::fs::read_to_string(&plan_path) {
         Ok(old) if old != plan => {
             return Err(input_error(format!(
@@ -327,7 +328,7 @@ fn run_study(study_path: &Path, out: &Path, threads: Option<usize>) -> Result<()
             )));
         }
         Ok(_) => {}
-        Err(_) => atomic_write(&plan_path, plan.as_bytes())?,
+        Err(_) => plan_written = false,
     }
 
     // Chunks already on disk that belong to this study are kept; the rest are (re)computed.
@@ -348,9 +349,15 @@ fn run_study(study_path: &Path, out: &Path, threads: Option<usize>) -> Result<()
         }
         let chunk = pool.install(|| study.run_chunk(k, &|d| pb.inc(d as u64)))?;
         let text = chunk.to_json();
+        // The table is rendered from the document as written, as a resumed run renders it:
+        // read back before anything is written, so a chunk that cannot be read never lands.
+        let read = study.read_chunk(k, &text)?;
+        if !plan_written {
+            atomic_write(&plan_path, plan.as_bytes())?;
+            plan_written = true;
+        }
         atomic_write(&chunks_dir.join(Study::chunk_file_name(k)), text.as_bytes())?;
-        // The table is rendered from the document as written, as a resumed run renders it.
-        *slot = Some(study.read_chunk(k, &text)?);
+        *slot = Some(read);
     }
     pb.finish_and_clear();
     let chunks: Vec<Chunk> = chunks.into_iter().flatten().collect();

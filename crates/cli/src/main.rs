@@ -34,6 +34,10 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// No progress on stderr: neither the bar (on a terminal) nor the progress line every few
+    /// seconds (otherwise). Errors and warnings still print.
+    #[arg(long, short, global = true)]
+    quiet: bool,
 }
 
 #[derive(Subcommand)]
@@ -72,6 +76,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    util::set_quiet(cli.quiet);
     let result = match cli.command {
         Command::Config(c) => cmd_config::run(c),
         Command::Geometry(a) => cmd_geometry::run(a),

@@ -161,8 +161,111 @@ pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     b.build().context("building the thread pool")
 }
 
-/// A progress bar on stderr when stderr is a terminal, hidden otherwise.
-pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Sets `--quiet` (no progress of any kind on stderr).
+pub(crate) fn set_quiet(quiet: bool) {
+    QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Seconds between two progress lines when stderr is not a terminal.
+const LINE_EVERY_S: f64 = 5.0;
+
+/// Progress of long work on stderr: an indicatif bar with an estimate on a terminal; a line
+/// `WHAT: POS/LEN (P %), T s elapsed, about R s left` every [`LINE_EVERY_S`] seconds otherwise
+/// (logs, CI), so work shorter than that prints nothing; nothing with `--quiet`. `Sync`: the
+/// rayon workers tick it.
+pub(crate) struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    line: Option<Line>,
+}
+
+struct Line {
+    what: String,
+    len: u64,
+    pos: std::sync::atomic::AtomicU64,
+    start: std::time::Instant,
+    /// Seconds after `start` of the last line (or of the start).
+    last_s: std::sync::Mutex<f64>,
+}
+
+impl Progress {
+    /// Advances by `n`.
+    pub(crate) fn inc(&self, n: u64) {
+        if let Some(b) = &self.bar {
+            b.inc(n);
+        }
+        if let Some(l) = &self.line {
+            let pos = l.pos.fetch_add(n, std::sync::atomic::Ordering::Relaxed) + n;
+            l.maybe_print(pos);
+        }
+    }
+
+    /// Sets the position (work resumed from disk).
+    pub(crate) fn set_position(&self, pos: u64) {
+        if let Some(b) = &self.bar {
+            b.set_position(pos);
+        }
+        if let Some(l) = &self.line {
+            l.pos.store(pos, std::sync::atomic::Ordering::Relaxed);
+            l.maybe_print(pos);
+        }
+    }
+
+    /// Names the step in progress (the bar's label).
+    pub(crate) fn set_message(&self, what: &str) {
+        if let Some(b) = &self.bar {
+            b.set_message(what.to_string());
+        }
+    }
+
+    /// Removes the bar (the lines stay in the log).
+    pub(crate) fn finish_and_clear(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+impl Line {
+    fn maybe_print(&self, pos: u64) {
+        let t = self.start.elapsed().as_secs_f64();
+        let Ok(mut last) = self.last_s.try_lock() else {
+            return;
+        };
+        if t - *last < LINE_EVERY_S {
+            return;
+        }
+        *last = t;
+        let frac = if self.len > 0 {
+            (pos as f64 / self.len as f64).min(1.0)
+        } else {
+            0.0
+        };
+        let left = if frac > 0.0 {
+            format!(", about {:.0} s left", t * (1.0 - frac) / frac)
+        } else {
+            String::new()
+        };
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(
+            err,
+            "{}: {pos}/{} ({:.1} %), {t:.0} s elapsed{left}",
+            self.what,
+            self.len,
+            100.0 * frac
+        );
+    }
+}
+
+/// The [`Progress`] of `len` steps of `what`, on stderr.
+pub(crate) fn progress_bar(len: u64, what: &str) -> Progress {
+    if QUIET.load(std::sync::atomic::Ordering::Relaxed) {
+        return Progress {
+            bar: None,
+            line: None,
+        };
+    }
     if std::io::stderr().is_terminal() {
         let pb = indicatif::ProgressBar::new(len);
         if let Ok(style) = indicatif::ProgressStyle::with_template(
@@ -171,9 +274,21 @@ pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
             pb.set_style(style);
         }
         pb.set_message(what.to_string());
-        pb
+        Progress {
+            bar: Some(pb),
+            line: None,
+        }
     } else {
-        indicatif::ProgressBar::hidden()
+        Progress {
+            bar: None,
+            line: Some(Line {
+                what: what.to_string(),
+                len,
+                pos: std::sync::atomic::AtomicU64::new(0),
+                start: std::time::Instant::now(),
+                last_s: std::sync::Mutex::new(0.0),
+            }),
+        }
     }
 }
 

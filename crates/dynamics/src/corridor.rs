@@ -301,19 +301,35 @@ pub fn corridor_with<M: ForceModel + ?Sized>(
     opts: &CorridorOptions,
     engine: Option<&dyn EngineOperability>,
 ) -> Result<Vec<CorridorCell>> {
+    corridor_with_progress(veh, model, speeds_m_s, altitudes_m, opts, engine, &|_| {})
+}
+
+/// [`corridor_with`], calling `progress(1)` as each speed's column of altitudes finishes (the
+/// front ends' progress bars; the cells are the same).
+///
+/// # Errors
+/// Those of [`corridor_with`].
+pub fn corridor_with_progress<M: ForceModel + ?Sized>(
+    veh: &Vehicle6Dof,
+    model: &M,
+    speeds_m_s: &[f64],
+    altitudes_m: &[f64],
+    opts: &CorridorOptions,
+    engine: Option<&dyn EngineOperability>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<CorridorCell>> {
+    let col = |v: f64| {
+        let c = column(veh, model, v, altitudes_m, opts, engine);
+        progress(1);
+        c
+    };
     #[cfg(feature = "rayon")]
     let cols: Vec<Result<Vec<CorridorCell>>> = {
         use rayon::prelude::*;
-        speeds_m_s
-            .par_iter()
-            .map(|&v| column(veh, model, v, altitudes_m, opts, engine))
-            .collect()
+        speeds_m_s.par_iter().map(|&v| col(v)).collect()
     };
     #[cfg(not(feature = "rayon"))]
-    let cols: Vec<Result<Vec<CorridorCell>>> = speeds_m_s
-        .iter()
-        .map(|&v| column(veh, model, v, altitudes_m, opts, engine))
-        .collect();
+    let cols: Vec<Result<Vec<CorridorCell>>> = speeds_m_s.iter().map(|&v| col(v)).collect();
     let mut out = Vec::with_capacity(speeds_m_s.len() * altitudes_m.len());
     for c in cols {
         out.extend(c?);

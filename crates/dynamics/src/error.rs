@@ -6,7 +6,7 @@
 #[non_exhaustive]
 pub enum Error {
     /// An input value is outside its allowed range (field, value, allowed range).
-    #[error("{field} = {value} is invalid: allowed {allowed}")]
+    #[error("{field} = {} is invalid: allowed {allowed}", readable(*.value))]
     Invalid {
         /// Name of the field (with its unit suffix).
         field: String,
@@ -66,6 +66,15 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 /// Checks that `value` is finite and within `[lo, hi]`.
+/// `v` as messages quote it: exponent form when very small or very large (`5e-324`).
+fn readable(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && (v.abs() < 1e-4 || v.abs() >= 1e16) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<()> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())

@@ -54,6 +54,28 @@ impl Default for StepCommand {
 }
 
 impl StepCommand {
+    /// Checks the command: finite steps, times (`step_time_s`, `ramp_s`) finite and ≥ 0 s.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the field.
+    pub fn validate(&self) -> Result<()> {
+        for (f, v) in [
+            ("altitude_step_m", self.altitude_step_m),
+            ("speed_step_m_s", self.speed_step_m_s),
+            ("step_time_s", self.step_time_s),
+            ("ramp_s", self.ramp_s),
+        ] {
+            if !v.is_finite() || ((f == "ramp_s" || f == "step_time_s") && v < 0.0) {
+                return Err(Error::Invalid {
+                    field: f.into(),
+                    value: v,
+                    allowed: "a finite value (times ≥ 0 s)".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// The blend s(t) ∈ [0, 1] (see the module docs).
     pub fn blend(&self, t_s: f64) -> f64 {
         let s = t_s - self.step_time_s;
@@ -127,20 +149,7 @@ impl TrackingController {
         command: StepCommand,
         weights: &LqrWeights,
     ) -> Result<Self> {
-        for (f, v) in [
-            ("altitude_step_m", command.altitude_step_m),
-            ("speed_step_m_s", command.speed_step_m_s),
-            ("step_time_s", command.step_time_s),
-            ("ramp_s", command.ramp_s),
-        ] {
-            if !v.is_finite() || ((f == "ramp_s" || f == "step_time_s") && v < 0.0) {
-                return Err(Error::Invalid {
-                    field: f.into(),
-                    value: v,
-                    allowed: "a finite value (times ≥ 0 s)".into(),
-                });
-            }
-        }
+        command.validate()?;
         let (Some(xa), Some(ua)) = (start.state, start.controls) else {
             return Err(Error::Invalid {
                 field: "start trim".into(),

@@ -179,6 +179,39 @@ pub struct SimOptions {
     pub heating_max_w_m2: f64,
 }
 
+impl SimOptions {
+    /// Checks every option: duration 0 to 1e6 s, step 1e-6 to 1 s, log rate 1e-3 to 1e6 Hz,
+    /// the limits `q_max_pa` and `heating_max_w_m2` finite in 1e-3 to 1e12 (a stop that never
+    /// fires is a large finite limit, never NaN or infinity), each input and gust finite.
+    ///
+    /// # Errors
+    /// [`crate::Error::Invalid`] naming the first bad field, its value and its range.
+    pub fn validate(&self) -> Result<()> {
+        check_range("duration_s", self.duration_s, 0.0, 1e6, " s")?;
+        check_range("dt_s", self.dt_s, 1e-6, 1.0, " s")?;
+        check_range("log_rate_hz", self.log_rate_hz, 1e-3, 1e6, " Hz")?;
+        check_range("q_max_pa", self.q_max_pa, 1e-3, 1e12, " Pa")?;
+        check_range(
+            "heating_max_w_m2",
+            self.heating_max_w_m2,
+            1e-3,
+            1e12,
+            " W/m²",
+        )?;
+        for i in &self.inputs {
+            check_range("input start_s", i.start_s, 0.0, 1e6, " s")?;
+            check_range("input duration_s", i.duration_s, -1e6, 1e6, " s")?;
+            check_range("input amplitude", i.amplitude, -1e3, 1e3, "")?;
+        }
+        for g in &self.gusts {
+            check_range("gust start_s", g.start_s, 0.0, 1e6, " s")?;
+            check_range("gust duration_s", g.duration_s, 1e-3, 1e6, " s")?;
+            check_range("gust amplitude_m_s", g.amplitude_m_s, -1e3, 1e3, " m/s")?;
+        }
+        Ok(())
+    }
+}
+
 impl Default for SimOptions {
     fn default() -> Self {
         Self {
@@ -315,7 +348,8 @@ impl SimResult {
 
 /// `u` clamped to the control ranges of `v` (the model's validity); non-finite values pass.
 fn saturate(v: &Validity, u: Controls) -> Controls {
-    let cl = |x: f64, lo: f64, hi: f64| if x.is_finite() { x.clamp(lo, hi) } else { x };
+    // max/min, not `clamp`: never a panic, whatever range a model brings (loaders check them).
+    let cl = |x: f64, lo: f64, hi: f64| if x.is_finite() { x.max(lo).min(hi) } else { x };
     Controls {
         de1_rad: cl(u.de1_rad, v.de_rad.min, v.de_rad.max),
         de2_rad: cl(u.de2_rad, v.de_rad.min, v.de_rad.max),
@@ -345,14 +379,7 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
     opts: &SimOptions,
     sink: &mut dyn FnMut(&Sample) -> Result<()>,
 ) -> Result<SimResult> {
-    check_range("duration_s", opts.duration_s, 0.0, 1e6, " s")?;
-    check_range("dt_s", opts.dt_s, 1e-6, 1.0, " s")?;
-    check_range("log_rate_hz", opts.log_rate_hz, 1e-3, 1e6, " Hz")?;
-    for g in &opts.gusts {
-        check_range("gust start_s", g.start_s, 0.0, 1e6, " s")?;
-        check_range("gust duration_s", g.duration_s, 1e-3, 1e6, " s")?;
-        check_range("gust amplitude_m_s", g.amplitude_m_s, -1e3, 1e3, " m/s")?;
-    }
+    opts.validate()?;
     let validity = model.validity();
     // The force evaluation at time t: through the gusts when there are any (without, the
     // model itself: the same bits as before gusts existed).

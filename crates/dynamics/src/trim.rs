@@ -350,7 +350,10 @@ fn lm(
     let n = z0.len();
     let clamp = |z: &mut [f64]| {
         for i in 0..n {
-            z[i] = z[i].clamp(lo[i], hi[i]);
+            // max/min, not `clamp`: an empty or NaN box must not panic.
+            if !z[i].is_nan() {
+                z[i] = z[i].max(lo[i]).min(hi[i]);
+            }
         }
     };
     let mut z = z0.to_vec();

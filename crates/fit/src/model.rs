@@ -231,6 +231,38 @@ impl Validity {
         *slot = range;
     }
 
+    /// Checks every range: finite ends with min ≤ max.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the range (`validity.dr_deg`), its value and the rule.
+    pub fn check(&self) -> Result<()> {
+        for (r, n) in self.as_array().iter().zip(VARIABLES) {
+            if let Some(r) = r
+                && !(r.min.is_finite() && r.max.is_finite() && r.min <= r.max)
+            {
+                return Err(Error::invalid(
+                    format!("validity.{n}"),
+                    format!("{{min: {}, max: {}}}", r.min, r.max),
+                    "finite min <= max",
+                ));
+            }
+        }
+        // The dynamics saturates both elevons to the common range: it must not be empty.
+        if let (Some(a), Some(b)) = (self.de1_deg, self.de2_deg)
+            && a.min.max(b.min) > a.max.min(b.max)
+        {
+            return Err(Error::invalid(
+                "validity.de2_deg",
+                format!(
+                    "{{min: {}, max: {}}} (de1_deg {{min: {}, max: {}}})",
+                    b.min, b.max, a.min, a.max
+                ),
+                "a range that overlaps de1_deg (the elevons share one deflection range)",
+            ));
+        }
+        Ok(())
+    }
+
     /// The names of the variables of `inputs` that lie outside their range (empty: inside).
     pub fn outside(&self, inputs: &ModelInputs) -> Vec<&'static str> {
         let x = inputs.as_array();
@@ -745,6 +777,7 @@ impl Model {
         coefficients: Coefficients,
     ) -> Result<Model> {
         vehicle.check()?;
+        validity.check()?;
         let mut lists = Vec::with_capacity(12);
         for (name, c) in COEFFICIENTS.iter().zip(coefficients.as_array()) {
             if c.terms.len() != c.values.len() {

@@ -26,6 +26,8 @@
 //!   (`reference_altitude_m` h_ref, an addition to the contract, defaults to 0: ρ₀ is then the
 //!   sea-level density).
 //! - `validity` ranges are in the units of the inputs (angles in the file's unit).
+//! - An expression has at most [`crate::terms::MAX_EXPRESSION_OPERATIONS`] (50 000) operations;
+//!   a long one compiles on a thread with a deep stack (`docs/reliability.md`).
 //!
 //! The eight expressions compile into **one** expression DAG (the crate-private `program`
 //! module, common subexpressions shared across coefficients); [`ExprModel::eval`] runs it into
@@ -320,6 +322,44 @@ impl ExprModel {
                 ));
             }
         }
+        // A long expression is a deep tree, walked recursively: parse, compile and drop it on
+        // a thread with a deep stack (the model keeps only the flat program).
+        let long = coefficients.values().map(String::len).sum::<usize>() > 4096;
+        let program = if long {
+            std::thread::scope(|s| {
+                std::thread::Builder::new()
+                    .stack_size(crate::terms::DEEP_STACK_BYTES)
+                    .spawn_scoped(s, || Self::compile(&coefficients, angles))
+                    .map_err(|e| {
+                        Error::invalid(
+                            "coefficients",
+                            format!("a thread to compile on: {e}"),
+                            "expressions that compile",
+                        )
+                    })?
+                    .join()
+                    .unwrap_or_else(|p| std::panic::resume_unwind(p))
+            })?
+        } else {
+            Self::compile(&coefficients, angles)?
+        };
+        let s = program.slots();
+        let slots = [s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]];
+        Ok(ExprModel {
+            name: name.into(),
+            description: String::new(),
+            angles,
+            vehicle,
+            environment,
+            validity,
+            expressions: coefficients,
+            program,
+            slots,
+        })
+    }
+
+    /// Parses and compiles the eight expressions ([`OUTPUTS`] order, a missing one zero).
+    fn compile(coefficients: &BTreeMap<String, String>, angles: Angles) -> Result<Program> {
         let trig_degrees = angles == Angles::Deg;
         let mut exprs = Vec::with_capacity(OUTPUTS.len());
         for out in OUTPUTS {
@@ -339,20 +379,7 @@ impl ExprModel {
             };
             exprs.push(expr);
         }
-        let program = Program::compile(&exprs, &INPUTS)?;
-        let s = program.slots();
-        let slots = [s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]];
-        Ok(ExprModel {
-            name: name.into(),
-            description: String::new(),
-            angles,
-            vehicle,
-            environment,
-            validity,
-            expressions: coefficients,
-            program,
-            slots,
-        })
+        Program::compile(&exprs, &INPUTS)
     }
 
     /// The expression text of each coefficient given in the file (name → text).
@@ -509,6 +536,28 @@ mod tests {
         let text = file(r#""c_lift": "alpha""#, "").replace("\"rad\"", "\"grad\"");
         let s = ExprModel::from_json_str(&text).unwrap_err().to_string();
         assert!(s.contains("grad"), "{s}");
+    }
+
+    #[test]
+    fn a_long_expression_compiles_on_the_deep_stack() {
+        // 49 999 operations, a chain 25 000 deep, loaded from a thread with a small stack:
+        // the deep walks run on the compile thread; evaluation is flat.
+        let c = vec!["0.5*alpha"; 25_000].join(" + ");
+        let text = file(&format!(r#""c_lift": "{c}""#), "");
+        let v = std::thread::Builder::new()
+            .stack_size(512 * 1024)
+            .spawn(move || {
+                let m = ExprModel::from_json_str(&text).unwrap();
+                let mut x = [0.0; 13];
+                x[1] = 0.25;
+                let back = ExprModel::from_json_str(&m.to_json_string()).unwrap();
+                assert_eq!(back, m);
+                m.eval(&x)[0]
+            })
+            .unwrap()
+            .join()
+            .unwrap();
+        assert!((v - 25_000.0 * 0.5 * 0.25).abs() < 1e-9, "{v}");
     }
 
     #[test]

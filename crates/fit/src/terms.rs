@@ -279,6 +279,7 @@ impl Term {
             term: trimmed,
             index,
             depth: 0,
+            operations: 0,
             dialect,
         };
         if p.chars.is_empty() {
@@ -320,20 +321,73 @@ struct Parser<'a> {
     term: &'a str,
     index: usize,
     depth: usize,
+    operations: usize,
     dialect: Dialect,
 }
 
 /// Deepest nesting of parentheses and function calls the parser accepts.
 const MAX_NESTING: usize = 32;
 
+/// Most operations (`+ - * / ^`, negations and function calls) in one term of a term list
+/// ([`Dialect::Terms`]: `ahv-model/1` files, `ahv fit --terms`).
+///
+/// A sum or product is a chain as deep as it is long, and the tree is walked recursively
+/// (compiling, printing, comparing, cloning, dropping) on whatever thread holds the model, so
+/// its length is bounded: 256 operations fit a 512 KiB stack in a debug build (the test
+/// `a_term_at_the_limit_fits_a_small_stack`); a term of a term list is a product of a few
+/// factors. A longer text is refused with a parse error at the operation past the limit,
+/// before any deep tree exists.
+pub const MAX_TERM_OPERATIONS: usize = 256;
+
+/// Most operations in one `ahv-model/2` expression ([`Dialect::Expression`]). The model keeps
+/// no tree (only the compiled program, which runs without recursion), and
+/// [`crate::model2::ExprModel::new`] parses, compiles and drops a long expression on a thread
+/// of its own with a [`DEEP_STACK_BYTES`] stack: a sum of 25 000 products fits (the test
+/// `a_long_expression_compiles_on_the_deep_stack`, debug build).
+pub const MAX_EXPRESSION_OPERATIONS: usize = 50_000;
+
+/// The stack of the thread that compiles long expressions (reserved, touched only as deep as
+/// the expression goes).
+pub const DEEP_STACK_BYTES: usize = 256 << 20;
+
 impl Parser<'_> {
     fn error(&self, message: &str) -> Error {
+        // A long text is quoted by its 80 characters around the position (the position stays
+        // the one in the whole text).
+        let n = self.chars.len();
+        let term = if n <= 120 {
+            self.term.to_string()
+        } else {
+            let (lo, hi) = (self.pos.saturating_sub(40), (self.pos + 40).min(n));
+            let mid: String = self.chars[lo..hi].iter().collect();
+            format!(
+                "{}{mid}{}",
+                if lo > 0 { "…" } else { "" },
+                if hi < n { "…" } else { "" }
+            )
+        };
         Error::Parse {
             index: self.index,
-            term: self.term.to_string(),
+            term,
             position: self.pos + 1,
             message: message.to_string(),
         }
+    }
+
+    /// Counts one more operation; an error past [`MAX_OPERATIONS`].
+    fn grow(&mut self) -> Result<()> {
+        self.operations += 1;
+        let (max, what) = match self.dialect {
+            Dialect::Terms => (MAX_TERM_OPERATIONS, "term"),
+            Dialect::Expression { .. } => (MAX_EXPRESSION_OPERATIONS, "expression"),
+        };
+        if self.operations > max {
+            return Err(self.error(&format!(
+                "more than {max} operations in one {what} (split it, or use an ahv-table/1 \
+                 model for very large models)"
+            )));
+        }
+        Ok(())
     }
 
     fn skip_ws(&mut self) {
@@ -361,6 +415,7 @@ impl Parser<'_> {
         let mut lhs = match self.peek() {
             Some('-') => {
                 self.pos += 1;
+                self.grow()?;
                 let p = self.product()?;
                 match p {
                     Expr::Num(v) => Expr::Num(-v),
@@ -377,11 +432,13 @@ impl Parser<'_> {
             match self.peek() {
                 Some('+') => {
                     self.pos += 1;
+                    self.grow()?;
                     let rhs = self.product()?;
                     lhs = Expr::Add(Box::new(lhs), Box::new(rhs));
                 }
                 Some('-') => {
                     self.pos += 1;
+                    self.grow()?;
                     let rhs = self.product()?;
                     lhs = Expr::Sub(Box::new(lhs), Box::new(rhs));
                 }
@@ -396,11 +453,13 @@ impl Parser<'_> {
             match self.peek() {
                 Some('*') => {
                     self.pos += 1;
+                    self.grow()?;
                     let rhs = self.power()?;
                     lhs = Expr::Mul(Box::new(lhs), Box::new(rhs));
                 }
                 Some('/') => {
                     self.pos += 1;
+                    self.grow()?;
                     let rhs = self.power()?;
                     lhs = Expr::Div(Box::new(lhs), Box::new(rhs));
                 }
@@ -413,6 +472,7 @@ impl Parser<'_> {
         let mut base = self.primary()?;
         while self.peek() == Some('^') {
             self.pos += 1;
+            self.grow()?;
             if matches!(self.dialect, Dialect::Expression { .. }) {
                 base = self.expression_exponent(base)?;
                 continue;
@@ -494,6 +554,7 @@ impl Parser<'_> {
     /// `min(a, b)` or `max(a, b)`, the name read and the '(' next.
     fn call2(&mut self, name: &str) -> Result<Expr> {
         self.pos += 1;
+        self.grow()?;
         let a = self.sum()?;
         if self.peek() != Some(',') {
             return Err(self.error(&format!(
@@ -544,6 +605,7 @@ impl Parser<'_> {
                     (Some(func), Some('(')) => {
                         let open = self.pos;
                         self.pos += 1;
+                        self.grow()?;
                         let arg = self.sum()?;
                         if self.peek() != Some(')') {
                             return Err(self.error(&format!("expected ')' closing {name}(")));
@@ -1055,6 +1117,56 @@ mod tests {
             "{e:?}"
         );
         assert!(TermList::parse("").is_err());
+    }
+
+    /// A sum of `n` products: `n` + `n − 1` operations, a chain `n` deep.
+    fn long_sum(n: usize) -> String {
+        vec!["0.5*alpha"; n].join(" + ")
+    }
+
+    #[test]
+    fn a_term_at_the_limit_fits_a_small_stack() {
+        // At the limit: parse, compile (both compilers), print, compare, clone, drop, in a
+        // thread of a quarter of rayon's and std's default 2 MiB stack.
+        let text = long_sum(MAX_TERM_OPERATIONS / 2) + " + 1";
+        let t = std::thread::Builder::new()
+            .stack_size(512 * 1024)
+            .spawn(move || {
+                let t = Term::parse_in(&text, 1, Dialect::Terms).unwrap();
+                let c = CompiledTerm::compile(&t, &["alpha"]).unwrap();
+                let p = Program::compile([&t.expr], &["alpha"]).unwrap();
+                let v = p.with_values(&[2.0], |v| v[p.slots()[0] as usize]);
+                assert_eq!(v, c.eval(&[2.0]));
+                assert_eq!(v, (MAX_TERM_OPERATIONS / 2) as f64 + 1.0);
+                let back = Term::parse_in(&t.expr.to_string(), 1, Dialect::Terms).unwrap();
+                assert_eq!(back.expr, t.expr.clone());
+                assert!(!format!("{:?}", t.expr).is_empty());
+                assert_eq!(t.variables(), vec!["alpha".to_string()]);
+                let list = TermList::from_terms(vec![t, back], &["alpha"]).unwrap();
+                drop(list.clone());
+            })
+            .unwrap()
+            .join();
+        assert!(t.is_ok(), "the limit does not fit a 512 KiB stack");
+    }
+
+    #[test]
+    fn past_the_operation_limits_is_a_parse_error_with_a_short_quote() {
+        // 100 000 terms: refused at the operation past the limit, before a deep tree exists.
+        for text in [long_sum(100_000), vec!["x"; 50_002].join("*")] {
+            let e = Term::parse_expression(&text, false)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("more than 50000 operations in one expression"),
+                "{}",
+                &e[..200]
+            );
+            assert!(e.len() < 400, "{} characters", e.len());
+        }
+        let e = TermList::parse(&long_sum(200)).unwrap_err().to_string();
+        assert!(e.contains("more than 256 operations in one term"), "{e}");
+        assert!(TermList::parse(&long_sum(128)).is_ok());
     }
 
     #[test]

@@ -538,6 +538,14 @@ pub struct ComponentSet {
     specs: Vec<ComponentSpec>,
 }
 
+/// A component's position: every coordinate finite, within ±[`crate::bounds::MAX_POSITION_M`].
+fn position_ok(p: &[f64; 3]) -> bool {
+    p.iter()
+        .all(|v| v.is_finite() && v.abs() <= crate::bounds::MAX_POSITION_M)
+}
+
+const POSITION_RULE: &str = "finite coordinates within ±10000 m";
+
 struct Check<'a> {
     problems: &'a mut Vec<Problem>,
     prefix: String,
@@ -557,7 +565,11 @@ impl Check<'_> {
         let ok = v.is_finite() && (if lo_closed { v >= lo } else { v > lo }) && v <= hi;
         if !ok {
             let b = if lo_closed { "[" } else { "(" };
-            self.push(field, v, format!("a finite number in {b}{lo}, {hi}]"));
+            self.push(
+                field,
+                crate::bounds::readable(v),
+                format!("a finite number in {b}{lo}, {hi}]"),
+            );
         }
         ok
     }
@@ -592,9 +604,9 @@ impl ComponentSet {
             }
             let shape = match &c.shape {
                 ShapeConfig::Revolution { nose_m, segments } => {
-                    let mut ok = nose_m.iter().all(|v| v.is_finite());
+                    let mut ok = position_ok(nose_m);
                     if !ok {
-                        k.push("nose_m", format!("{nose_m:?}"), "finite coordinates (m)");
+                        k.push("nose_m", format!("{nose_m:?}"), POSITION_RULE);
                     }
                     if segments.is_empty() {
                         k.push("segments", "[]", "at least one segment");
@@ -663,13 +675,9 @@ impl ComponentSet {
                     airfoil,
                     thickness_ratio,
                 } => {
-                    let mut ok = root_le_m.iter().all(|v| v.is_finite());
+                    let mut ok = position_ok(root_le_m);
                     if !ok {
-                        k.push(
-                            "root_le_m",
-                            format!("{root_le_m:?}"),
-                            "finite coordinates (m)",
-                        );
+                        k.push("root_le_m", format!("{root_le_m:?}"), POSITION_RULE);
                     }
                     ok &= k.range("root_chord_m", *root_chord_m, 0.0, 1e4, false);
                     ok &= k.range("tip_chord_m", *tip_chord_m, 0.0, 1e4, true);

@@ -43,6 +43,7 @@
 //! assert!((vol - m.section_volume_m3.unwrap()).abs() < 1e-9 * vol);
 //! ```
 
+pub mod bounds;
 pub mod components;
 pub mod config;
 pub mod error;

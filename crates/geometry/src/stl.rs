@@ -4,6 +4,12 @@
 //! vertices as little-endian f32, a zero u16 attribute). Input: binary or ASCII STL; the result
 //! is one component (`mesh`, aerodynamic, kind Body) whose vertices are welded where their f32
 //! coordinates are equal; zero-area triangles are dropped (they have no normal).
+//!
+//! Input is checked: a binary file whose size does not match its triangle count, an ASCII file
+//! cut short (a facet without `endfacet`, no `endsolid`), a non-finite coordinate or a file of
+//! zero-area facets only is an error; [`read_checked`] also returns what was accepted with a
+//! caveat ([`StlReport`]: zero-area facets dropped, boundary, non-manifold and misoriented
+//! edges), which the front ends print as warnings.
 
 use std::collections::BTreeMap;
 
@@ -42,8 +48,64 @@ fn is_binary(bytes: &[u8]) -> bool {
     n.checked_mul(50).and_then(|x| x.checked_add(84)) == Some(bytes.len())
 }
 
+/// What [`read_checked`] accepted with a caveat.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StlReport {
+    /// Facets in the file.
+    pub facets: usize,
+    /// Zero-area facets dropped (no normal, no force).
+    pub zero_area_facets: usize,
+    /// The welded surface's edges ([`Mesh::edge_report`]): boundary edges > 0 is an open
+    /// surface (its panel forces miss the closing faces).
+    pub edges: crate::mesh::EdgeReport,
+}
+
+impl StlReport {
+    /// One sentence per caveat (empty: a closed, consistently wound surface, nothing dropped).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        let e = &self.edges;
+        if e.boundary_edges > 0 {
+            w.push(format!(
+                "open surface: {} boundary edge(s) (edges of one facet only); the forces miss \
+                 the faces that would close it",
+                e.boundary_edges
+            ));
+        }
+        if e.nonmanifold_edges > 0 {
+            w.push(format!(
+                "{} non-manifold edge(s) (shared by more than two facets)",
+                e.nonmanifold_edges
+            ));
+        }
+        if e.misoriented_edges > 0 {
+            w.push(format!(
+                "{} misoriented edge(s) (neighbouring facets wound in opposite senses: some \
+                 normals point inwards)",
+                e.misoriented_edges
+            ));
+        }
+        if self.zero_area_facets > 0 {
+            w.push(format!(
+                "{} zero-area facet(s) of {} dropped",
+                self.zero_area_facets, self.facets
+            ));
+        }
+        w
+    }
+}
+
 /// Reads a binary or ASCII STL into a one-component mesh.
 pub fn read(bytes: &[u8]) -> Result<Mesh> {
+    read_checked(bytes).map(|(m, _)| m)
+}
+
+/// [`read`], with the report of what was accepted with a caveat.
+///
+/// # Errors
+/// [`Error::Stl`] for a file that is not STL, is cut short, has a non-finite coordinate or
+/// no facet with a non-zero area.
+pub fn read_checked(bytes: &[u8]) -> Result<(Mesh, StlReport)> {
     let tris: Vec<[[f32; 3]; 3]> = if is_binary(bytes) {
         let n = (bytes.len() - 84) / 50;
         (0..n)
@@ -88,7 +150,7 @@ pub fn read(bytes: &[u8]) -> Result<Mesh> {
     if panels.is_empty() {
         return Err(Error::Stl("no triangle with a non-zero area".into()));
     }
-    Ok(Mesh {
+    let mesh = Mesh {
         panels,
         components: vec![Component {
             name: "mesh".into(),
@@ -100,7 +162,13 @@ pub fn read(bytes: &[u8]) -> Result<Mesh> {
         vertices,
         triangles,
         section_volume_m3: None,
-    })
+    };
+    let report = StlReport {
+        facets: tris.len(),
+        zero_area_facets: tris.len() - mesh.triangles.len(),
+        edges: mesh.edge_report(),
+    };
+    Ok((mesh, report))
 }
 
 fn read_ascii(bytes: &[u8]) -> Result<Vec<[[f32; 3]; 3]>> {
@@ -117,8 +185,33 @@ fn read_ascii(bytes: &[u8]) -> Result<Vec<[[f32; 3]; 3]>> {
     }
     let mut tris = Vec::new();
     let mut current: Vec<[f32; 3]> = Vec::new();
+    let mut in_facet = false;
+    let mut ended = false;
     while let Some(w) = tok.next() {
-        if w.eq_ignore_ascii_case("vertex") {
+        if ended {
+            // Several solids in one file: each starts with `solid` again.
+            if w.eq_ignore_ascii_case("solid") {
+                ended = false;
+            }
+            continue;
+        }
+        if w.eq_ignore_ascii_case("facet") {
+            if in_facet {
+                return Err(Error::Stl(format!(
+                    "facet {} has no endfacet before the next facet",
+                    tris.len()
+                )));
+            }
+            in_facet = true;
+        } else if w.eq_ignore_ascii_case("endsolid") {
+            if in_facet {
+                return Err(Error::Stl(format!(
+                    "facet {} has no endfacet before endsolid",
+                    tris.len()
+                )));
+            }
+            ended = true;
+        } else if w.eq_ignore_ascii_case("vertex") {
             let mut v = [0f32; 3];
             for c in &mut v {
                 let s = tok
@@ -139,7 +232,19 @@ fn read_ascii(bytes: &[u8]) -> Result<Vec<[[f32; 3]; 3]>> {
             }
             tris.push([current[0], current[1], current[2]]);
             current.clear();
+            in_facet = false;
         }
+    }
+    if in_facet || !current.is_empty() {
+        return Err(Error::Stl(format!(
+            "truncated ASCII STL: facet {} is not finished (no endfacet)",
+            tris.len()
+        )));
+    }
+    if !ended {
+        return Err(Error::Stl(
+            "truncated ASCII STL: no endsolid after the last facet".into(),
+        ));
     }
     if tris.is_empty() {
         return Err(Error::Stl("ASCII STL without facets".into()));
@@ -179,6 +284,63 @@ mod tests {
         assert!(m.edge_report().is_closed_and_consistent());
         assert!((m.volume_m3() - 1.0 / 6.0).abs() < 1e-12);
         assert!(m.vector_area().norm() < 1e-12);
+    }
+
+    const TET: &str = "solid t\n\
+        facet normal 0 0 -1\n outer loop\n vertex 0 0 0\n vertex 0 1 0\n vertex 1 0 0\n endloop\n endfacet\n\
+        facet normal 0 -1 0\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n vertex 0 0 1\n endloop\n endfacet\n\
+        facet normal -1 0 0\n outer loop\n vertex 0 0 0\n vertex 0 0 1\n vertex 0 1 0\n endloop\n endfacet\n\
+        facet normal 1 1 1\n outer loop\n vertex 1 0 0\n vertex 0 1 0\n vertex 0 0 1\n endloop\n endfacet\n\
+        endsolid t\n";
+
+    #[test]
+    fn truncated_files_are_errors() {
+        // Cut anywhere before `endsolid`: an error, never a smaller mesh.
+        let end = TET.find("endsolid").unwrap();
+        for cut in (8..end).step_by(7) {
+            let e = read(&TET.as_bytes()[..cut]);
+            assert!(e.is_err(), "cut at {cut} read as a mesh");
+        }
+        let e = read(&TET.as_bytes()[..end]).unwrap_err().to_string();
+        assert!(e.contains("endsolid"), "{e}");
+        // A binary file one byte short is not read as binary, nor as ASCII.
+        let m = Vehicle::default()
+            .with_target_panels(200)
+            .mesh(&Deflections::default());
+        let bytes = write_binary(&m);
+        assert!(read(&bytes[..bytes.len() - 1]).is_err());
+        let nan = TET.replacen("vertex 0 0 0", "vertex nan 0 0", 1);
+        let e = read(nan.as_bytes()).unwrap_err().to_string();
+        assert!(e.contains("non-finite"), "{e}");
+    }
+
+    #[test]
+    fn open_surfaces_and_zero_area_facets_are_reported() {
+        let (_, r) = read_checked(TET.as_bytes()).unwrap();
+        assert!(r.warnings().is_empty(), "{:?}", r.warnings());
+        // Drop one face: three boundary edges. Add a zero-area facet: dropped and counted.
+        let second = TET.find("facet normal 0 -1 0").unwrap();
+        let third = TET.find("facet normal -1 0 0").unwrap();
+        let open = format!("{}{}", &TET[..second], &TET[third..]);
+        let (_, r) = read_checked(open.as_bytes()).unwrap();
+        assert_eq!(r.edges.boundary_edges, 3);
+        assert!(
+            r.warnings()[0].contains("3 boundary edge"),
+            "{:?}",
+            r.warnings()
+        );
+        let degenerate = TET.replacen(
+            "endsolid",
+            "facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n vertex 2 0 0\n endloop\n endfacet\nendsolid",
+            1,
+        );
+        let (m, r) = read_checked(degenerate.as_bytes()).unwrap();
+        assert_eq!((r.facets, r.zero_area_facets, m.triangles.len()), (5, 1, 4));
+        assert!(
+            r.warnings()
+                .iter()
+                .any(|w| w.contains("1 zero-area facet(s) of 5"))
+        );
     }
 
     #[test]

@@ -185,7 +185,11 @@ impl Checker {
                 if lo_open { "(" } else { "[" },
                 if hi_open { ")" } else { "]" },
             );
-            self.push(field, v, format!("a finite number in {a}{lo}, {hi}{b}"));
+            self.push(
+                field,
+                crate::bounds::readable(v),
+                format!("a finite number in {a}{lo}, {hi}{b}"),
+            );
             false
         }
     }
@@ -290,7 +294,8 @@ impl TryFrom<VehicleConfig> for Vehicle {
             false,
             false,
         );
-        k.range(&f("nose_radius_m"), c.nose_radius_m, 0.0, 10.0, true, false);
+        let [r0, r1] = crate::bounds::NOSE_RADIUS_M;
+        k.range(&f("nose_radius_m"), c.nose_radius_m, r0, r1, false, false);
 
         // Cross-field: ordering of the Table 1 stations.
         if fractions_ok {
@@ -558,9 +563,12 @@ impl TryFrom<VehicleConfig> for Vehicle {
         let r = &c.reference;
         let rr = "vehicle.reference.";
         let q = |s: &str| format!("{rr}{s}");
-        k.range(&q("s_m2"), r.s_m2, 0.0, 1e6, true, false);
-        k.range(&q("c_m"), r.c_m, 0.0, 1e4, true, false);
-        k.range(&q("b_m"), r.b_m, 0.0, 1e4, true, false);
+        use crate::bounds::{REF_AREA_M2, REF_LENGTH_M};
+        let [a0, a1] = REF_AREA_M2;
+        let [l0, l1] = REF_LENGTH_M;
+        k.range(&q("s_m2"), r.s_m2, a0, a1, false, false);
+        k.range(&q("c_m"), r.c_m, l0, l1, false, false);
+        k.range(&q("b_m"), r.b_m, l0, l1, false, false);
         for (i, comp) in r.moment_ref_m.iter().enumerate() {
             k.range(
                 &format!("{rr}moment_ref_m[{i}]"),

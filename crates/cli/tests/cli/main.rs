@@ -10,6 +10,7 @@ mod dynamics;
 mod engine;
 mod fit;
 mod geometry;
+mod hostile;
 mod reports;
 mod reproduce;
 mod study;
