@@ -414,7 +414,8 @@ proptest! {
                 de2_deg: at(4, 0.0), dr_deg: at(5, 0.0), altitude_km: at(6, 30.0), phi: at(7, 0.5),
             };
             if let Ok(o) = m.try_eval(&x) {
-                prop_assert!(!has_non_finite(&format!("{o:?}")));
+                let text = format!("{o:?}");
+                prop_assert!(!has_non_finite(&text), "{}", text);
             }
         }
     }
@@ -504,7 +505,8 @@ proptest! {
             ..ViscousInputs::default()
         };
         if let Ok(c) = i.config(num(h).unwrap_or(25.0), Some(0.3)) {
-            prop_assert!(!has_non_finite(&format!("{c:?}")));
+            let text = format!("{c:?}");
+            prop_assert!(!has_non_finite(&text), "{}", text);
         }
     }
 }
