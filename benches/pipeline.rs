@@ -2,6 +2,9 @@
 //! - `pipeline/fits_table3_2_threads`: the twelve fits of Eqs. 2–13 (extended set, 5-fold
 //!   cross-validation, as `ahv reproduce` fits) on the paper grids' databases in memory
 //!   (616 005 aero rows, the `ok` rows of 81 081 engine rows), on a 2-thread pool; target ≤ 1 s;
+//! - `pipeline/search_table3_2_threads`: the structure search of `ahv fit --search` (12
+//!   coefficients, ≤ 12 terms, degree 3, 5 grouped folds, then the fits of the selected terms)
+//!   on the same databases, 2 threads; target ≤ 5 s;
 //! - `pipeline/design_quick` and `pipeline/design_paper`: one whole design through the pipeline
 //!   with a configuration patch (validate, mesh, aero database, engine database, the twelve fits,
 //!   trim at Table 6 point 1) on the quick and on the paper grids, on a 2-thread pool.
@@ -52,6 +55,19 @@ fn benches(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("pipeline");
     g.sample_size(10);
+    g.bench_function("search_table3_2_threads", |b| {
+        b.iter(|| {
+            pool.install(|| {
+                ahv::fitcheck::search_databases(
+                    black_box(&aero),
+                    black_box(&engine),
+                    &Default::default(),
+                    &opts,
+                )
+                .expect("the search")
+            })
+        })
+    });
     g.bench_function("fits_table3_2_threads", |b| {
         b.iter(|| {
             pool.install(|| {

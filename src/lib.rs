@@ -21,6 +21,7 @@
 //! [`io`] holds the one atomic file write that the front ends (CLI, Python wheel) share.
 
 pub mod config;
+pub mod fitcheck;
 pub mod io;
 pub mod montecarlo;
 pub mod operability;

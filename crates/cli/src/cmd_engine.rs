@@ -96,17 +96,19 @@ pub(crate) struct SweepArgs {
     /// Angle-of-attack axis [deg] (Table 3: -2:10:1).
     #[arg(long, allow_hyphen_values = true)]
     alpha: Option<String>,
-    /// Sideslip axis [deg] (Table 3: -6:6:1; default 0).
+    /// Sideslip axis [deg] (Table 3: -6:6:1, preset -6:6:2; default 0).
     #[arg(long, allow_hyphen_values = true)]
     beta: Option<String>,
-    /// Altitude axis [km] (Table 3: 25:35:2.5).
+    /// Altitude axis [km] (Table 3: 25-35; preset 20:36:2, which covers Table 6 and Fig. 7).
     #[arg(long = "altitude-km", allow_hyphen_values = true)]
     altitude_km: Option<String>,
     /// Equivalence-ratio axis (assumed 0:1:0.1; the paper prints no δT range).
     #[arg(long, allow_hyphen_values = true)]
     phi: Option<String>,
-    /// `paper`: the ranges of Table 3 at the steps above (9 x 13 x 13 x 5 x 11 = 83 655 rows);
-    /// explicit axes override it.
+    /// `paper`: the engine grid of `ahv reproduce` (`EngineGrid::paper`, one definition): Table
+    /// 3's Mach and α axes, β -6:6:2 (the engine is even in β), δT 0:1:0.1, and 20:36:2 km
+    /// (Table 3 prints 25-35 km, but Table 6's points lie at 24.4 km and Fig. 7 spans
+    /// 18-36 km): 9 x 13 x 7 x 9 x 11 = 81 081 rows; explicit axes override it.
     #[arg(long)]
     preset: Option<String>,
     /// Output CSV (written atomically).
@@ -253,16 +255,39 @@ fn point(a: PointArgs) -> Result<()> {
     print_text(&t)
 }
 
+/// The `--preset paper` axes: [`ahv::pipeline::EngineGrid::paper`] (a unit test checks they
+/// are the same grid).
+const PAPER_AXES: [&str; 5] = ["5:7:0.25", "-2:10:1", "-6:6:2", "20:36:2", "0:1:0.1"];
+
+#[cfg(test)]
+mod preset_tests {
+    #[test]
+    fn paper_preset_is_the_pipelines_paper_grid() {
+        let g = ahv::pipeline::EngineGrid::paper();
+        for ((name, text), want) in ahv::pipeline::ENGINE_AXES
+            .iter()
+            .zip(super::PAPER_AXES)
+            .zip(g.axes())
+        {
+            let got = crate::util::parse_range(name, text).unwrap();
+            assert_eq!(got.len(), want.len(), "{name}");
+            for (a, b) in got.iter().zip(want) {
+                assert!((a - b).abs() < 1e-12, "{name}: {a} vs {b}");
+            }
+        }
+    }
+}
+
 fn sweep(a: SweepArgs) -> Result<()> {
     let paper = crate::util::paper_preset(a.preset.as_deref())?;
     let axis = |name: &str, given: &Option<String>, preset: &str, default: Option<&str>| {
         crate::util::sweep_axis(name, given, paper, preset, default)
     };
-    let mach = axis("mach", &a.mach, "5:7:0.25", None)?;
-    let alpha = axis("alpha", &a.alpha, "-2:10:1", Some("0"))?;
-    let beta = axis("beta", &a.beta, "-6:6:1", Some("0"))?;
-    let alt = axis("altitude-km", &a.altitude_km, "25:35:2.5", None)?;
-    let phi = axis("phi", &a.phi, "0:1:0.1", None)?;
+    let mach = axis("mach", &a.mach, PAPER_AXES[0], None)?;
+    let alpha = axis("alpha", &a.alpha, PAPER_AXES[1], Some("0"))?;
+    let beta = axis("beta", &a.beta, PAPER_AXES[2], Some("0"))?;
+    let alt = axis("altitude-km", &a.altitude_km, PAPER_AXES[3], None)?;
+    let phi = axis("phi", &a.phi, PAPER_AXES[4], None)?;
     let engine = load_engine(&a.config)?;
     let grid = ahv::pipeline::EngineGrid {
         mach,

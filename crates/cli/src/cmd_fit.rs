@@ -3,10 +3,15 @@
 
 use crate::cmd_model::fit_error;
 use crate::plot::{Panel, Series, panels_svg};
-use crate::util::{atomic_write, input_error, print_json, print_text};
+use crate::util::{atomic_write, input_error, pipeline_error, print_json, print_text};
+use ahv::fit::search::SearchOptions;
+use ahv::fit::validate::{CoefficientValidation, validate};
 use ahv::fit::{
-    FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table, report_markdown,
+    AnyModel, FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table,
+    report_markdown,
 };
+use ahv::fitcheck::{ControlSummary, FitColumn, comparison_markdown, control_markdown};
+use ahv::pipeline::{AeroGrid, EngineGrid, FlightModel, Pipeline};
 use anyhow::{Context, Result};
 use clap::Args;
 use std::collections::BTreeMap;
@@ -19,6 +24,19 @@ const FIT_AFTER: &str = "Modes:
      RE = ||u - u_fit|| / ||u|| x 100) for c_lift_a, c_drag_a, c_side, c_roll, c_pitch_a, c_yaw,
      c_thrust_c, c_thrust_n, c_lift_e, c_drag_e, c_pitch_e, fuel_flow. --report writes a
      Markdown report with the RE table beside the paper's Table 5 and a predicted-vs-data SVG.
+     With --search the structure of each coefficient is searched instead (see docs/fit-search.md):
+       ahv fit --aero aero.csv --engine engine.csv --search [--max-terms 12] [--degree 3] [--folds 5] --out model.json
+     per coefficient a library of products of its variables up to --degree (symmetric: C_Y, C_l,
+     C_n odd and C_L, C_D, C_m even under the joint flip of beta, dr, de1-de2; engine terms in
+     Ma cos(beta), even in beta), sqrt(M), hinges max(0, dT - k) at interior dT levels, and for
+     fuel flow the US76 factor rho*V; orthogonal matching pursuit picks terms one at a time and
+     5-fold cross-validation holding out whole grid lines ((Mach level + alpha level) mod K)
+     picks how many (at most --max-terms). The output is an ordinary ahv-model/1 file.
+     --report adds, for the paper structures (and the searched ones with --search): training RE
+     and held-out RE on --validation-points random points inside the tables' box computed by the
+     aero and engine code of --config (the vehicle the CSVs came from), the largest error and
+     where, and the control effect: trim, short-period pole and corridor area at the Table 6
+     points against the table model of the same CSVs.
   2. One column on any terms:
        ahv fit --data T.csv --target COLUMN --terms \"1, mach, alpha_deg, alpha_deg*mach, mach^2\" --json
      prints `coefficients` (in term order), `re_percent`, `rows`.
@@ -50,9 +68,29 @@ pub(crate) struct FitArgs {
     /// Term-list file replacing the built-in twelve fits (TOML, format of data/fits.toml).
     #[arg(long, value_name = "FILE.toml")]
     fits: Option<PathBuf>,
-    /// Number of cross-validation folds (0: none).
+    /// Number of cross-validation folds (0: none); with --search, the folds of the structure
+    /// search too (2 or more; whole grid lines held out).
     #[arg(long, default_value_t = 5)]
     folds: usize,
+    /// Search the term structure of each coefficient (orthogonal matching pursuit over a
+    /// symmetric library of products, physical features and δT hinges, stopped by grouped
+    /// cross-validation) instead of the paper's fixed structures.
+    #[arg(long, conflicts_with = "fits")]
+    search: bool,
+    /// With --search: most terms per coefficient.
+    #[arg(long, default_value_t = 12, requires = "search")]
+    max_terms: usize,
+    /// With --search: total degree of the library's products.
+    #[arg(long, default_value_t = 3, requires = "search")]
+    degree: u32,
+    /// With --report: off-grid validation points (aero and engine each), computed with the
+    /// vehicle of --config at seeded random points inside the tables' box (0: none).
+    #[arg(long, default_value_t = 400)]
+    validation_points: usize,
+    /// Vehicle TOML the tables came from (default: the default vehicle): its aero and engine
+    /// code computes the validation points, and its engine the control-effect corridor.
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
     /// Generic mode: any CSV table.
     #[arg(long, value_name = "CSV", requires_all = ["target", "terms"])]
     data: Option<PathBuf>,
@@ -147,19 +185,121 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
         folds: a.folds,
         ..Default::default()
     };
-    // Vehicle data: the paper's Table 2 (the default vehicle's mass and reference values).
-    let mut all =
-        fit_all(&aero_t, &engine_t, &set, VehicleData::paper(43.0), &opts).map_err(fit_error)?;
-    all.model.description = format!(
-        "least-squares fits of Eqs. 2-13 on {} ({} rows) and {} ({} of {} rows with status ok)",
-        aero.display(),
-        aero_t.rows(),
-        engine.display(),
-        engine_t.rows(),
-        engine_rows
-    );
+    let describe = |what: &str, t: &Table, e: &Table| {
+        format!(
+            "{what} on {} ({} rows) and {} ({} of {} rows with status ok)",
+            aero.display(),
+            t.rows(),
+            engine.display(),
+            e.rows(),
+            engine_rows
+        )
+    };
     let _ = aero_rows;
-    write_outputs(&all, out, a.report.as_deref())?;
+    // Vehicle data: the paper's Table 2 (the default vehicle's mass and reference values).
+    let fixed = |set: &FitSet| -> Result<FitAll> {
+        let mut all = fit_all(&aero_t, &engine_t, set, VehicleData::paper(43.0), &opts)
+            .map_err(fit_error)?;
+        all.model.description = describe("least-squares fits of Eqs. 2-13", &aero_t, &engine_t);
+        Ok(all)
+    };
+    let search = if a.search {
+        let so = SearchOptions {
+            max_terms: a.max_terms,
+            degree: a.degree,
+            folds: a.folds,
+            mass_flow_scale: None,
+        };
+        so.check().map_err(fit_error)?;
+        let mut s = ahv::fitcheck::search_tables(&aero_t, &engine_t, &so, &opts)
+            .map_err(pipeline_error)?;
+        s.fits.model.description = describe(
+            &format!(
+                "searched structures (OMP, <= {} terms, degree {}, {}-fold grouped CV)",
+                a.max_terms, a.degree, a.folds
+            ),
+            &aero_t,
+            &engine_t,
+        );
+        Some(s)
+    } else {
+        None
+    };
+    // The paper structures: the model without --search, the comparison in the report with it.
+    let paper_all = if search.is_none() || a.report.is_some() {
+        Some(fixed(&set)?)
+    } else {
+        None
+    };
+    let all: &FitAll = match (&search, &paper_all) {
+        (Some(s), _) => &s.fits,
+        (None, Some(p)) => p,
+        (None, None) => unreachable!("one of the two is computed"),
+    };
+    let mut extra = String::new();
+    let mut validation = BTreeMap::new();
+    if let Some(report) = &a.report {
+        let pipeline = load_pipeline(a.config.as_deref())?;
+        let mut cols: Vec<(&str, &FitAll)> = Vec::new();
+        if let Some(p) = &paper_all {
+            cols.push(("paper structure", p));
+        }
+        if let Some(s) = &search {
+            cols.push(("searched", &s.fits));
+        }
+        let vals: Vec<Option<BTreeMap<String, CoefficientValidation>>> =
+            if a.validation_points > 0 {
+                let (ag, eg) = boxes(&aero_t, &engine_t)?;
+                let vs = ahv::fitcheck::validation_set(
+                    &pipeline,
+                    &ag,
+                    &eg,
+                    a.validation_points,
+                    a.validation_points,
+                    VALIDATION_SEED,
+                )
+                .map_err(pipeline_error)?;
+                cols.iter()
+                    .map(|(_, f)| Some(validate(&f.model, &vs.aero, &vs.engine)))
+                    .collect()
+            } else {
+                vec![None; cols.len()]
+            };
+        let note = if a.validation_points > 0 {
+            format!(
+                "on {} aero and {} engine points drawn uniformly inside the tables' box (ChaCha8 \
+                 seed {VALIDATION_SEED}; engine points with status ok only), computed by the \
+                 aero and engine code of {}.",
+                a.validation_points,
+                a.validation_points,
+                a.config
+                    .as_ref()
+                    .map_or("the default vehicle".to_string(), |p| p.display().to_string())
+            )
+        } else {
+            "not computed (--validation-points 0).".to_string()
+        };
+        let fc: Vec<FitColumn<'_>> = cols
+            .iter()
+            .zip(&vals)
+            .map(|((label, fits), v)| FitColumn {
+                label,
+                fits,
+                validation: v.as_ref(),
+            })
+            .collect();
+        extra.push_str("\n## Training and held-out RE\n\n");
+        extra.push_str(&comparison_markdown(&fc, &note));
+        if let Some(Some(v)) = vals.last() {
+            validation = v.clone();
+        }
+        // The control effect: the fitted models against the table model of the same CSVs.
+        if pipeline.has_engine() {
+            extra.push_str(&control_section(&pipeline, aero, engine, &cols, all)?);
+        }
+        let _ = report;
+    }
+    write_outputs_with(all, out, a.report.as_deref(), &extra)?;
     {
         use std::io::Write;
         let mut err = std::io::stderr().lock();
@@ -168,7 +308,12 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
         }
     }
     if a.json {
-        let mut v = serde_json::to_value(all.report(&aero_t, &engine_t))?;
+        let mut r = all.report(&aero_t, &engine_t);
+        r.validation = validation;
+        if let Some(s) = &search {
+            r.search = s.searches.clone();
+        }
+        let mut v = serde_json::to_value(r)?;
         if let serde_json::Value::Object(m) = &mut v {
             m.insert("out".into(), out.display().to_string().into());
         }
@@ -177,9 +322,89 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
     Ok(())
 }
 
-/// Writes the model file `out` and, with `report`, the Markdown report and its
-/// `<stem>-predicted.svg` beside it.
-pub(crate) fn write_outputs(all: &FitAll, out: &Path, report: Option<&Path>) -> Result<()> {
+/// The seed of the off-grid validation set of `ahv fit --report` and `ahv reproduce`.
+pub(crate) const VALIDATION_SEED: u64 = 2011;
+
+fn load_pipeline(config: Option<&Path>) -> Result<Pipeline> {
+    let raw = match config {
+        None => ahv::config::Config::default(),
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
+            ahv::config::Config::from_toml_str(&text)
+                .map_err(|e| input_error(format!("{}: {e}", path.display())))?
+        }
+    };
+    Pipeline::new(raw).map_err(pipeline_error)
+}
+
+/// The tables' box as two-level grids (each axis [min, max]).
+fn boxes(aero: &Table, engine: &Table) -> Result<(AeroGrid, EngineGrid)> {
+    let r = |t: &Table, c: &str| -> Result<Vec<f64>> {
+        let v = t.column(c).map_err(fit_error)?;
+        let lo = v.iter().cloned().fold(f64::INFINITY, f64::min);
+        let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        Ok(vec![lo, hi])
+    };
+    Ok((
+        AeroGrid {
+            mach: r(aero, "mach")?,
+            alpha_deg: r(aero, "alpha_deg")?,
+            beta_deg: r(aero, "beta_deg")?,
+            de1_deg: r(aero, "de1_deg")?,
+            de2_deg: r(aero, "de2_deg")?,
+            dr_deg: r(aero, "dr_deg")?,
+        },
+        EngineGrid {
+            mach: r(engine, "mach")?,
+            alpha_deg: r(engine, "alpha_deg")?,
+            beta_deg: r(engine, "beta_deg")?,
+            altitude_km: r(engine, "altitude_km")?,
+            phi: r(engine, "phi")?,
+        },
+    ))
+}
+
+/// The control-effect section of the report: each fitted model and the table model of the
+/// same CSVs at the Table 6 points (corridor on the standard-fidelity grid).
+fn control_section(
+    p: &Pipeline,
+    aero: &Path,
+    engine: &Path,
+    cols: &[(&str, &FitAll)],
+    written: &FitAll,
+) -> Result<String> {
+    let table = crate::cmd_model::table_model_of(aero, Some(engine), written.model.vehicle.clone())?;
+    let eng = p.engine().map_err(pipeline_error)?.clone();
+    let (v, h) = ahv::study::Fidelity::Standard.corridor_axes();
+    let summary = |m: AnyModel| -> Result<ControlSummary> {
+        let f = FlightModel::new(m, &Default::default(), Some(eng.clone())).map_err(pipeline_error)?;
+        ahv::fitcheck::control_summary(&f, &v, &h).map_err(pipeline_error)
+    };
+    let reference = summary(AnyModel::Table(table))?;
+    let models: Vec<(&str, ControlSummary)> = cols
+        .iter()
+        .map(|(l, f)| Ok((*l, summary(AnyModel::Terms(f.model.clone()))?)))
+        .collect::<Result<_>>()?;
+    let refs: Vec<(&str, &ControlSummary)> = models.iter().map(|(l, m)| (*l, m)).collect();
+    Ok(format!(
+        "\n## Control effect of the fit error (Table 6 points)\n\nLevel trim (`ahv trim`), the \
+         short-period pole (`ahv linearize`) and the corridor area (cells inside x dV x dH on \
+         the 50 m/s x 0.5 km grid of 1400-2200 m/s, 18-36 km) of each fitted model against \
+         the table model of the same CSVs (`ahv model table`: no fit error). Targets: \
+         |dalpha| <= 0.1 deg, |d de| <= 0.5 deg, |d dT| <= 0.01, pole within 3 %.\n\n{}",
+        control_markdown(("table", &reference), &refs)
+    ))
+}
+
+/// Writes the model file `out` and, with `report`, the Markdown report (with `extra` Markdown
+/// after its RE table) and its `<stem>-predicted.svg` beside it.
+pub(crate) fn write_outputs_with(
+    all: &FitAll,
+    out: &Path,
+    report: Option<&Path>,
+    extra: &str,
+) -> Result<()> {
     atomic_write(out, all.model.to_json_string().as_bytes())
         .with_context(|| format!("writing {}", out.display()))?;
     if let Some(report) = report {
@@ -191,11 +416,18 @@ pub(crate) fn write_outputs(all: &FitAll, out: &Path, report: Option<&Path>) -> 
             .parent()
             .map_or(PathBuf::from(&svg_name), |p| p.join(&svg_name));
         atomic_write(&svg_path, predicted_svg(all)?.as_bytes())?;
-        let md = report_markdown(
+        let mut md = report_markdown(
             all,
             &all.model.description.clone(),
             &[("predicted vs data".to_string(), svg_name)],
         );
+        if !extra.is_empty() {
+            // After the first table (before `## Warnings` / `## Coefficients`).
+            let at = md
+                .find("\n## ")
+                .map_or(md.len(), |k| k + 1);
+            md.insert_str(at, &format!("{}\n", extra.trim_start_matches('\n')));
+        }
         atomic_write(report, md.as_bytes())?;
     }
     Ok(())

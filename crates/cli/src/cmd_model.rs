@@ -242,6 +242,24 @@ fn read_grid(
         .map_err(|e| fit_error(e).context(path.display().to_string()))
 }
 
+/// The table model of database CSVs (`ahv model table`) with `vehicle`.
+pub(crate) fn table_model_of(
+    aero: &std::path::Path,
+    engine: Option<&std::path::Path>,
+    vehicle: ahv::fit::VehicleData,
+) -> Result<TableModel> {
+    let a = read_grid(aero, &AERO_AXES, &AERO_COLUMNS, false)?;
+    let e = match engine {
+        Some(p) => Some(read_grid(p, &ENGINE_AXES, &ENGINE_COLUMNS, true)?),
+        None => None,
+    };
+    let source = match engine {
+        Some(e) => format!("table: {} + {}", aero.display(), e.display()),
+        None => format!("table: {}", aero.display()),
+    };
+    TableModel::new(source, vehicle, a, e).map_err(fit_error)
+}
+
 fn run_table(a: TableArgs) -> Result<()> {
     let aero = read_grid(&a.aero, &AERO_AXES, &AERO_COLUMNS, false)?;
     let engine = match &a.engine {

@@ -17,7 +17,12 @@ use ahv::dynamics::simulate::{
     InputChannel, InputEvent, InputShape, SimOptions, SimulationSummary,
 };
 use ahv::dynamics::trim::TrimResult;
+use ahv::fit::search::SearchOptions;
+use ahv::fit::validate::validate;
 use ahv::fit::{FitOptions, FitSet, Model, Readings};
+use ahv::fitcheck::{
+    ControlPoint, ControlSummary, FitColumn, comparison_markdown, control_markdown,
+};
 use ahv::geometry::Deflections;
 use ahv::geometry::summary::GeometrySummary;
 use ahv::pipeline::{
@@ -239,6 +244,8 @@ struct ModelRun {
     eigenvalues: Vec<(f64, f64)>,
     /// The short-period pole at point 1 (largest real part of the modes so named) [1/s].
     short_period: Option<f64>,
+    /// The control summary at P1-P3 (trim, short-period pole at each point, corridor area).
+    control: ControlSummary,
     /// The scenarios from trim at point 1: altitude step, speed step (closed loop), open loop.
     scenarios: Vec<Scenario>,
 }
@@ -492,17 +499,81 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
             &out.join("fits_extended.toml"),
             ahv::fit::fitset::EXTENDED_FITS_TOML.as_bytes(),
         )?;
-        crate::cmd_fit::write_outputs(
-            &fits,
-            &out.join("model_fitted.json"),
-            Some(&out.join("fit.md")),
-        )
+        Ok(())
     })?;
     let re: Vec<Option<f64>> = fits
         .fits
         .iter()
         .map(|o| o.result.stats.re_percent)
         .collect();
+    // 4b. The structure search on the same databases (`ahv fit --search`) and the off-grid
+    // validation of both models at seeded random points inside the grids' box.
+    let searched = clock.step("structure search", || {
+        let s = ahv::fitcheck::search_databases(
+            &aero_db,
+            &engine_db,
+            &SearchOptions::default(),
+            &FitOptions {
+                folds: 5,
+                ..Default::default()
+            },
+        )?;
+        write(
+            &out.join("fits_searched.toml"),
+            ahv::fit::search::set_toml(&s.set).as_bytes(),
+        )?;
+        Ok(s)
+    })?;
+    let n_validation = if a.quick { 100 } else { 300 };
+    let validation = clock.step("validation set", || {
+        let vs = ahv::fitcheck::validation_set(
+            p,
+            &aero_grid,
+            &engine_grid,
+            n_validation,
+            n_validation,
+            crate::cmd_fit::VALIDATION_SEED,
+        )?;
+        Ok((
+            validate(&fits.model, &vs.aero, &vs.engine),
+            validate(&searched.fits.model, &vs.aero, &vs.engine),
+        ))
+    })?;
+    let validation_note = format!(
+        "on {n_validation} aero and {n_validation} engine points drawn uniformly inside the \
+         grids' box (ChaCha8 seed {}; engine points with status ok only), computed by the \
+         same aero and engine code as the databases.",
+        crate::cmd_fit::VALIDATION_SEED
+    );
+    let comparison = comparison_markdown(
+        &[
+            FitColumn {
+                label: "extended paper structure",
+                fits: &fits,
+                validation: Some(&validation.0),
+            },
+            FitColumn {
+                label: "searched",
+                fits: &searched.fits,
+                validation: Some(&validation.1),
+            },
+        ],
+        &validation_note,
+    );
+    clock.step("fit reports", || {
+        crate::cmd_fit::write_outputs_with(
+            &fits,
+            &out.join("model_fitted.json"),
+            Some(&out.join("fit.md")),
+            &format!("\n## Training and held-out RE\n\n{comparison}"),
+        )?;
+        crate::cmd_fit::write_outputs_with(
+            &searched.fits,
+            &out.join("model_searched.json"),
+            Some(&out.join("fit_searched.md")),
+            &format!("\n## Training and held-out RE\n\n{comparison}"),
+        )
+    })?;
 
     // 5. The paper's published model (default reading).
     let paper = clock.step("paper model", || {
@@ -521,6 +592,14 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
             &Default::default(),
             // The fitted model's V_min / V_max (Eq. 48) include its own scramjet's operability;
             // the paper's model has only its Mach range.
+            Some(p.engine()?.clone()),
+        )
+        .map_err(anyhow::Error::new)
+    })?;
+    let searched_flight = clock.step("model searched", || {
+        FlightModel::new(
+            searched.fits.model.clone(),
+            &Default::default(),
             Some(p.engine()?.clone()),
         )
         .map_err(anyhow::Error::new)
@@ -548,6 +627,11 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
             "the default vehicle's own fitted model",
             "fitted",
             &fitted_flight,
+        ),
+        (
+            "the default vehicle's searched-structure model (`ahv fit --search`)",
+            "searched",
+            &searched_flight,
         ),
         (
             "the default vehicle's database itself (table model)",
@@ -643,6 +727,9 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
                 });
             }
         }
+        let control = clock.step(&format!("control effect {tag}"), || {
+            control_of(flight, &trims, inside_cells as f64 * dv_grid * dh_grid)
+        })?;
         runs.push(ModelRun {
             label: label.to_string(),
             tag,
@@ -653,6 +740,7 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
             corridor_area: inside_cells as f64 * dv_grid * dh_grid,
             eigenvalues,
             short_period,
+            control,
             scenarios: runs_of_model,
         });
     }
@@ -678,6 +766,7 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
         engine_points: &engine_points,
         engine_trend: &engine_trend,
         re: &re,
+        comparison: &comparison,
         runs: &runs,
         iterations: &iterations,
         steps: &clock.steps,
@@ -836,10 +925,46 @@ struct ReportInputs<'a> {
     engine_points: &'a [(&'a str, EnginePoint)],
     engine_trend: &'a [(&'a str, &'a str, Vec<TrendRow>)],
     re: &'a [Option<f64>],
+    comparison: &'a str,
     runs: &'a [ModelRun],
     iterations: &'a [IterationRow],
     steps: &'a [Step],
     total_secs: f64,
+}
+
+/// The control summary of a model from its trims (short-period pole linearized at each
+/// trimmed point) and its corridor area.
+fn control_of(flight: &FlightModel, trims: &[TrimResult], corridor_area: f64) -> Result<ControlSummary> {
+    let points = trims
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            let r = t.root;
+            let sp = if t.state.is_some() && t.controls.is_some() {
+                flight.linearize(FlightPoint::TABLE6[k]).ok().and_then(|(_, lin)| {
+                    lin.modes
+                        .iter()
+                        .filter(|m| m.name == "short_period")
+                        .map(|m| m.re)
+                        .reduce(f64::max)
+                })
+            } else {
+                None
+            };
+            ControlPoint {
+                point: format!("P{}", k + 1),
+                status: t.status.as_str().to_string(),
+                alpha_deg: r.map(|x| x.alpha_rad.to_degrees()),
+                de_deg: r.map(|x| x.de_rad.to_degrees()),
+                phi: r.map(|x| x.phi),
+                short_period: sp,
+            }
+        })
+        .collect();
+    Ok(ControlSummary {
+        points,
+        corridor_area,
+    })
 }
 
 /// The fitted, table and published models side by side: the Table 6 trims, the short-period
@@ -1014,9 +1139,34 @@ fn render_report(x: &ReportInputs<'_>) -> String {
         let _ = writeln!(w, "| {key} | {sym} | {} | {paper:.2} |", fmt(*re, 2));
     }
 
+    let _ = writeln!(
+        w,
+        "\n### Searched structures against the paper's\n\nThe structure search of `ahv fit \
+         --search` (orthogonal matching pursuit over a symmetric library, at most 12 terms, \
+         grouped 5-fold cross-validation; [fits_searched.toml](fits_searched.toml), \
+         [model_searched.json](model_searched.json), [fit_searched.md](fit_searched.md)) beside \
+         the structures above (these with the extended set's terms).\n\n{}",
+        x.comparison
+    );
+
     // Per model.
     let _ = writeln!(w, "\n## Trim, corridor and dynamics (Table 6, Fig. 7)\n");
     side_by_side(w, x.runs);
+    if let Some(table) = x.runs.iter().find(|r| r.tag == "table") {
+        let models: Vec<(&str, &ControlSummary)> = x
+            .runs
+            .iter()
+            .filter(|r| r.tag == "fitted" || r.tag == "searched")
+            .map(|r| (r.tag, &r.control))
+            .collect();
+        let _ = writeln!(
+            w,
+            "### Control effect of the fit error\n\nEach fitted model against the table model of \
+             the same databases (no fit error), with the short-period pole at every point. \
+             Targets: |Δα| ≤ 0.1°, |Δδe| ≤ 0.5°, |ΔδT| ≤ 0.01, pole within 3 %.\n\n{}",
+            control_markdown(("table", &table.control), &models)
+        );
+    }
     for run in x.runs {
         let model_line = match &run.file {
             Some(file) => format!("Model file: [{file}]({file})."),

@@ -239,6 +239,14 @@ pub struct FitReport {
     /// to add to it (angles in radians, [`RateFit::expression`]); absent without them.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub rate_terms: BTreeMap<String, String>,
+    /// Off-grid validation per coefficient name (RE, largest error and where), when the front
+    /// end computed a validation set ([`crate::validate`]); absent otherwise.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub validation: BTreeMap<String, crate::validate::CoefficientValidation>,
+    /// With a structure search (`ahv fit --search`): per coefficient the library size, the
+    /// selected terms and the cross-validated RE path ([`crate::search`]); absent otherwise.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub search: Vec<crate::search::CoefficientSearch>,
 }
 
 impl FitAll {
@@ -261,6 +269,8 @@ impl FitAll {
             },
             warnings: self.model.warnings.clone(),
             rate_terms: self.rate_terms(Angles::Rad),
+            validation: BTreeMap::new(),
+            search: Vec::new(),
         }
     }
 

@@ -27,6 +27,10 @@
 //!   LASSO, as a clarabel QP.
 //! - [`fitset`]: the twelve fits as data (`data/fits.toml`), [`fit_all`] into a [`Model`], and
 //!   the Markdown report with a Table 5-style RE table.
+//! - [`search`]: model-structure search: per coefficient a symmetric candidate library, orthogonal
+//!   matching pursuit (Gram/Cholesky updates) stopped by grouped K-fold cross-validation.
+//! - [`validate`]: off-grid validation of a model (RE, largest error and where) on tables
+//!   that were not fitted.
 //! - [`rates`]: optional `[[rate]]` entries of a fits file: rate-damping terms (`q_hat*(...)`)
 //!   fitted on the rate-derivative columns of `ahv aero sweep --rates`, as `ahv-model/2` terms.
 //!
@@ -55,8 +59,10 @@ pub mod model2;
 pub mod paper;
 mod program;
 pub mod rates;
+pub mod search;
 pub mod table;
 pub mod terms;
+pub mod validate;
 
 pub use any::AnyModel;
 pub use constrained::{
@@ -78,5 +84,6 @@ pub use model::{
 };
 pub use model2::{Angles, AtmosphereSpec, EnvironmentSpec, ExprModel};
 pub use paper::{PAPER_SYMBOLS, READINGS, Readings, TABLE5_RE_PERCENT};
+pub use search::{SearchAll, SearchOptions, search_all};
 pub use table::{Grid, TableModel, TableOutputs};
 pub use terms::{Term, TermList};

@@ -3,6 +3,7 @@
 
 use crate::convert::{json_to_py, report_to_py};
 use crate::errors::fit_error;
+use ahv::fit::search::SearchOptions;
 use ahv::fit::{
     AnyModel, ConstrainedOptions, Constraint, ConstraintKind, Design, FitOptions, FitSet,
     FitStatus, Lasso, Model, ModelInputs, Readings, Table, TermList, VehicleData,
@@ -309,40 +310,72 @@ impl PyModel {
 /// with status "ok" only). A masked column with a masked cell on a kept row is left out, as
 /// `ahv fit` leaves out a CSV column with an empty cell.
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None))]
+#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
+#[allow(clippy::too_many_arguments)]
 fn fit(
     py: Python<'_>,
     aero_table: &Bound<'_, PyDict>,
     engine_table: &Bound<'_, PyDict>,
     folds: usize,
     fits_toml: Option<String>,
+    search: bool,
+    max_terms: usize,
+    degree: u32,
 ) -> PyResult<PyModel> {
-    Ok(fit_tables(py, aero_table, engine_table, folds, fits_toml)?.0)
+    let search = search.then_some((max_terms, degree));
+    Ok(fit_tables(py, aero_table, engine_table, folds, fits_toml, search)?.0)
 }
 
-/// The twelve fits of [`fit`] and their report.
+/// The twelve fits of [`fit`] and their report; `search` = `(max_terms, degree)` for the
+/// structure search of `ahv fit --search`.
 fn fit_tables<'py>(
     py: Python<'py>,
     aero_table: &Bound<'py, PyDict>,
     engine_table: &Bound<'py, PyDict>,
     folds: usize,
     fits_toml: Option<String>,
+    search: Option<(usize, u32)>,
 ) -> PyResult<(PyModel, Bound<'py, PyDict>)> {
     let aero = read_table(aero_table, false)?;
     let engine = read_table(engine_table, true)?;
-    let set = match fits_toml {
-        Some(t) => FitSet::from_toml_str(&t).map_err(fit_error)?,
-        None => FitSet::builtin(),
-    };
     let opts = FitOptions {
         folds,
         ..Default::default()
     };
-    let all = py
-        .detach(|| ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts))
-        .map_err(fit_error)?;
+    let (all, searches) = match search {
+        Some((max_terms, degree)) => {
+            if fits_toml.is_some() {
+                return Err(input("search=True and fits_toml: give one of the two"));
+            }
+            let so = SearchOptions {
+                max_terms,
+                degree,
+                folds,
+                mass_flow_scale: None,
+            };
+            so.check().map_err(fit_error)?;
+            let s = py
+                .detach(|| ahv::fitcheck::search_tables(&aero, &engine, &so, &opts))
+                .map_err(crate::errors::pipeline_error)?;
+            (s.fits, s.searches)
+        }
+        None => {
+            let set = match fits_toml {
+                Some(t) => FitSet::from_toml_str(&t).map_err(fit_error)?,
+                None => FitSet::builtin(),
+            };
+            let all = py
+                .detach(|| {
+                    ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts)
+                })
+                .map_err(fit_error)?;
+            (all, Vec::new())
+        }
+    };
     warn_all(py, &all.model.warnings)?;
-    let report = report_to_py(py, &all.report(&aero, &engine))?;
+    let mut r = all.report(&aero, &engine);
+    r.search = searches;
+    let report = report_to_py(py, &r)?;
     Ok((
         PyModel {
             inner: all.model.into(),
@@ -353,17 +386,72 @@ fn fit_tables<'py>(
 
 /// [`fit`] and its report: `(model, report)`, the report a dict with the keys of
 /// `ahv fit --json` (`re_percent`, `cv_re_percent` per coefficient, `rows` of the two tables,
-/// `warnings`): the library's `FitReport`.
+/// `warnings`; with `search`, `search`): the library's `FitReport`.
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None))]
+#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
+#[allow(clippy::too_many_arguments)]
 fn fit_with_report<'py>(
     py: Python<'py>,
     aero_table: &Bound<'py, PyDict>,
     engine_table: &Bound<'py, PyDict>,
     folds: usize,
     fits_toml: Option<String>,
+    search: bool,
+    max_terms: usize,
+    degree: u32,
 ) -> PyResult<(PyModel, Bound<'py, PyDict>)> {
-    fit_tables(py, aero_table, engine_table, folds, fits_toml)
+    let search = search.then_some((max_terms, degree));
+    fit_tables(py, aero_table, engine_table, folds, fits_toml, search)
+}
+
+/// The candidate library of one coefficient in the structure search (`ahv fit --search`): term
+/// texts over the table columns, in library order.
+#[pyfunction]
+#[pyo3(signature = (aero_table, engine_table, coefficient, *, degree=3))]
+fn search_library(
+    aero_table: &Bound<'_, PyDict>,
+    engine_table: &Bound<'_, PyDict>,
+    coefficient: &str,
+    degree: u32,
+) -> PyResult<Vec<String>> {
+    if !ahv::fit::COEFFICIENTS.contains(&coefficient) {
+        return Err(input(format!(
+            "coefficient {coefficient:?}: allowed one of {}",
+            ahv::fit::COEFFICIENTS.join(", ")
+        )));
+    }
+    let aero = read_table(aero_table, false)?;
+    let engine = read_table(engine_table, true)?;
+    let so = SearchOptions {
+        degree,
+        ..Default::default()
+    };
+    so.check().map_err(fit_error)?;
+    let so = ahv::fitcheck::search_options_for(&engine, &so)
+        .map_err(crate::errors::pipeline_error)?;
+    Ok(ahv::fit::search::library(coefficient, &aero, &engine, &so))
+}
+
+/// Orthogonal matching pursuit (the selection of the structure search, Gram form) on a design
+/// matrix used as given (pass unit-norm columns to compare with
+/// `sklearn.linear_model.orthogonal_mp`): the path as a list of `(support, coefficients)`, one
+/// per step, at most `n_nonzero_coefs` steps.
+#[pyfunction]
+fn omp<'py>(
+    py: Python<'py>,
+    design: PyReadonlyArray2<'py, f64>,
+    target: &Bound<'py, PyAny>,
+    n_nonzero_coefs: usize,
+) -> PyResult<Vec<(Vec<usize>, Vec<f64>)>> {
+    let a = design_from(&design)?;
+    let b = column("target", target)?;
+    let path = py
+        .detach(|| ahv::fit::search::omp(&a.data, a.rows, &b, n_nonzero_coefs))
+        .map_err(fit_error)?;
+    Ok(path
+        .into_iter()
+        .map(|s| (s.support, s.coefficients))
+        .collect())
 }
 
 /// Weighted least squares on a design matrix (QR; minimum norm with a RuntimeWarning when
@@ -511,6 +599,8 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lstsq, m)?)?;
     m.add_function(wrap_pyfunction!(design_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(fit_terms, m)?)?;
+    m.add_function(wrap_pyfunction!(search_library, m)?)?;
+    m.add_function(wrap_pyfunction!(omp, m)?)?;
     m.add_function(wrap_pyfunction!(constrained_lstsq, m)?)?;
     Ok(())
 }

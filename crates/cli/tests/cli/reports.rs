@@ -262,6 +262,8 @@ fn fits_print_the_fit_reports() {
         rows: ahv::fit::FitRows { aero: 0, engine: 0 },
         warnings: vec![String::new()],
         rate_terms: Default::default(),
+        validation: Default::default(),
+        search: Default::default(),
     };
     let mut cli_shape = shape(&cli);
     // An empty warnings list has no first element to take the shape of.

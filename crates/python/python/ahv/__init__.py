@@ -48,6 +48,8 @@ __all__ = [
     "design_matrix",
     "fit_terms",
     "constrained_lstsq",
+    "search_library",
+    "omp",
     # --- dynamics ---
     "atmosphere",
     "trim",

@@ -145,6 +145,9 @@ def fit(
     *,
     folds: int = 5,
     fits_toml: str | None = None,
+    search: bool = False,
+    max_terms: int = 12,
+    degree: int = 3,
 ) -> Model: ...
 def fit_with_report(
     aero_table: Mapping[str, Any],
@@ -152,9 +155,28 @@ def fit_with_report(
     *,
     folds: int = 5,
     fits_toml: str | None = None,
+    search: bool = False,
+    max_terms: int = 12,
+    degree: int = 3,
 ) -> tuple[Model, dict[str, Any]]:
     """`fit` and its report: the keys of `ahv fit --json` (re_percent, cv_re_percent, rows,
-    warnings), without the CLI's `out`."""
+    warnings; with search=True, search), without the CLI's `out`."""
+
+def search_library(
+    aero_table: Mapping[str, Any],
+    engine_table: Mapping[str, Any],
+    coefficient: str,
+    *,
+    degree: int = 3,
+) -> list[str]:
+    """The candidate library of one coefficient in the structure search (term texts)."""
+
+def omp(
+    design: npt.NDArray[np.float64],
+    target: Any,
+    n_nonzero_coefs: int,
+) -> list[tuple[list[int], list[float]]]:
+    """Orthogonal matching pursuit path (Gram form): (support, coefficients) per step."""
 
 def lstsq(
     design: npt.NDArray[np.float64],

@@ -1,0 +1,100 @@
+"""The structure search of `ahv fit --search` against scikit-learn's orthogonal matching pursuit.
+
+The oracle is `sklearn.linear_model.orthogonal_mp` (Pati et al. 1993, Cholesky-updated OMP on
+the design itself, not the Gram matrix) on the same library with unit-norm columns: the same
+support in the same order and the same coefficients to 1e-8 (relative).
+"""
+
+import numpy as np
+import pytest
+
+import ahv
+
+sklearn_lm = pytest.importorskip("sklearn.linear_model")
+
+
+@pytest.fixture(scope="module")
+def tables():
+    aero = ahv.aero_sweep(mach=[5.0, 6.0, 7.0], alpha_deg=[-2.0, 1.0, 4.0, 7.0, 10.0],
+                          beta_deg=[-6.0, -2.0, 2.0, 6.0], de1_deg=[-20.0, 0.0, 20.0],
+                          de2_deg=[-20.0, 0.0, 20.0], dr_deg=[-10.0, 0.0, 10.0])
+    engine = ahv.engine_sweep(mach=[5.0, 5.5, 6.0, 6.5, 7.0], alpha_deg=[-2.0, 2.0, 6.0, 10.0],
+                              beta_deg=[-6.0, 0.0, 6.0], altitude_km=[20.0, 26.0, 32.0],
+                              phi=[0.0, 0.25, 0.5, 0.75, 1.0])
+    return aero, engine
+
+
+def _unit(x):
+    n = np.linalg.norm(x, axis=0)
+    return x / n, n
+
+
+def test_omp_matches_sklearn_on_a_library(tables):
+    aero, engine = tables
+    for name, target, table in [("c_pitch_a", "c_pitch", aero), ("c_roll", "c_roll", aero),
+                                ("c_thrust_c", "c_thrust_c", engine)]:
+        if name == "c_thrust_c":
+            ok = np.array([s == "ok" for s in table["status"]])
+            data = {k: np.asarray(v)[ok] for k, v in table.items()
+                    if k in ("mach", "alpha_deg", "beta_deg", "altitude_km", "phi", target)}
+        else:
+            data = {k: np.asarray(v) for k, v in table.items()
+                    if k in ("mach", "alpha_deg", "beta_deg", "de1_deg", "de2_deg", "dr_deg", target)}
+        lib = ahv.search_library(aero, engine, name)
+        x = ahv.design_matrix(data, ", ".join(lib))
+        xn, _ = _unit(x)
+        y = data[target]
+        k = 10
+        path = ahv.omp(xn, y, k)
+        assert len(path) == k
+        ref = sklearn_lm.orthogonal_mp(xn, y, n_nonzero_coefs=k)
+        support, coef = path[-1]
+        assert sorted(support) == sorted(np.flatnonzero(ref).tolist()), name
+        got = np.zeros(xn.shape[1])
+        got[support] = coef
+        assert np.allclose(got, ref, rtol=1e-8, atol=1e-8 * np.abs(ref).max()), name
+        # Every step of the path is sklearn's with that many terms (the same greedy order).
+        for j in (1, 3, 6):
+            ref_j = sklearn_lm.orthogonal_mp(xn, y, n_nonzero_coefs=j)
+            assert sorted(path[j - 1][0]) == sorted(np.flatnonzero(ref_j).tolist()), (name, j)
+
+
+def test_search_selects_sklearns_support_and_is_symmetric(tables):
+    aero, engine = tables
+    model, report = ahv.fit_with_report(aero, engine, search=True, max_terms=8)
+    searched = {s["name"]: s for s in report["search"]}
+    coeffs = model.to_dict()["coefficients"]
+    for name, target in [("c_lift_a", "c_lift"), ("c_yaw", "c_yaw")]:
+        s = searched[name]
+        lib = ahv.search_library(aero, engine, name)
+        data = {k: np.asarray(v) for k, v in aero.items()}
+        x = ahv.design_matrix(data, ", ".join(lib))
+        xn, norms = _unit(x)
+        k = len(s["terms"])
+        assert 1 <= k <= 8 and len(s["cv_re_path_percent"]) >= k
+        ref = sklearn_lm.orthogonal_mp(xn, data[target], n_nonzero_coefs=k)
+        idx = [lib.index(t) for t in s["terms"]]
+        assert sorted(idx) == sorted(np.flatnonzero(ref).tolist()), name
+        # The model's coefficients (QR least squares on the support) are sklearn's, unscaled.
+        want = ref[idx] / norms[idx]
+        got = np.array(coeffs[name]["values"])
+        assert coeffs[name]["terms"] == s["terms"]
+        assert np.allclose(got, want, rtol=1e-8, atol=1e-10 * np.abs(want).max()), name
+    # Odd coefficients are exactly odd under (beta, dr, de1 - de2) -> -.
+    for beta, de1, de2, dr in [(3.0, 5.0, -7.0, 4.0), (-1.5, 12.0, 2.0, -8.0)]:
+        a = model.eval(mach=6.2, alpha_deg=3.3, altitude_km=30.0, beta_deg=beta, de1_deg=de1, de2_deg=de2,
+                       dr_deg=dr)
+        b = model.eval(mach=6.2, alpha_deg=3.3, altitude_km=30.0, beta_deg=-beta, de1_deg=de2, de2_deg=de1,
+                       dr_deg=-dr)
+        for c in ("c_side", "c_roll", "c_yaw"):
+            assert b[c] == -a[c]
+        for c in ("c_lift_a", "c_drag_a", "c_pitch_a"):
+            assert b[c] == a[c]
+
+
+def test_search_options_are_checked(tables):
+    aero, engine = tables
+    with pytest.raises(ahv.InputError, match="max_terms"):
+        ahv.fit(aero, engine, search=True, max_terms=0)
+    with pytest.raises(ahv.InputError, match="coefficient"):
+        ahv.search_library(aero, engine, "c_lift")
