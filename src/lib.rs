@@ -23,6 +23,7 @@
 
 pub mod config;
 pub mod export;
+pub mod fitcheck;
 pub mod io;
 pub mod montecarlo;
 pub mod operability;
