@@ -300,7 +300,11 @@ fn cruise_metrics(
         _ => None,
     };
     let inside_corridor = flight.corridor_point(pt, opts)?.inside;
-    let engine = match root {
+    // The scramjet runs at a trim inside every limit only: a trim at a limit (`limit_throttle`
+    // with δT −0.1, `limit_alpha`, `limit_elevator`) is a root the vehicle cannot fly, and its
+    // δT may lie outside the engine's inputs; its status carries through (engine cells empty,
+    // the root's α, δe, δT and the other metrics kept).
+    let engine = match root.filter(|_| t.status == TrimStatus::Trimmed) {
         Some(r) => Some(fitted.pipeline.engine_point(&FlightState {
             mach: t.mach,
             alpha_rad: r.alpha_rad,
@@ -393,6 +397,37 @@ mod tests {
                 "{coarse} vs {fine}"
             );
         }
+    }
+
+    /// Issue 26: with a 2 m wing the level trim at Table 6 point 1 needs δT < 0
+    /// (`limit_throttle`). That root's δT must not reach the engine (whose inputs start at 0):
+    /// the design is `ok`, the trim status and root are reported, the engine cells are empty and
+    /// the other metrics keep their values.
+    #[test]
+    fn a_trim_at_a_limit_is_a_status_with_empty_engine_cells() {
+        let text = r#"
+[study]
+base = "paper"
+sampling = "grid"
+fidelity = "quick"
+[[parameter]]
+path = "vehicle.wing.span_m"
+values = [2.0]
+[metrics]
+cruise = [[1788.2, 24.4]]
+"#;
+        let s = Study::from_toml_str(text, &|_| Err(std::io::ErrorKind::NotFound.into())).unwrap();
+        let d = s.evaluate(0, &[2.0]);
+        assert_eq!(d.status, DesignStatus::Ok, "{:?}", d.error);
+        let m = d.metrics.unwrap();
+        let c = &m.cruise[0];
+        assert_eq!(c.trim_status, TrimStatus::LimitThrottle, "{c:?}");
+        assert!(c.phi.unwrap() < 0.0, "{c:?}");
+        assert!(c.alpha_deg.is_some() && c.de_deg.is_some());
+        assert_eq!(c.engine_status, None);
+        assert_eq!((c.isp_s, c.fuel_flow_kg_s), (None, None));
+        assert!(m.max_l_over_d.is_some() && m.volume_m3 > 0.0);
+        assert!(c.friction_share.is_some());
     }
 
     #[test]

@@ -899,9 +899,11 @@ pub(crate) fn simulate_to_files(
         None => flight.simulate_from(t, control, opts, &mut sink),
     }
     .map_err(crate::util::pipeline_error)?;
-    let summary = SimulationSummary {
-        tracking: tracking.map(|c| c.report(&flight.vehicle, &res)),
-        ..res.summary(t)
+    let summary = match tracking {
+        Some(c) => res
+            .summary(t)
+            .with_tracking(c.report(&flight.vehicle, &res)),
+        None => res.summary(t),
     };
     if let Some(path) = plot {
         let title = format!(

@@ -254,7 +254,8 @@ struct Scenario {
 }
 
 /// The step scenarios of the report: +200 m and +20 m/s commanded at 5 s (2 s for `--quick`),
-/// tracked by the LQR with reference feedforward, and the open-loop run from trim kicked by a
+/// tracked by the LQR with reference feedforward along a ramp stretched to the model's excess
+/// power (each run lasts until 30 s after its ramp, at least 65 s), and the open-loop run from trim kicked by a
 /// 0.1° elevator pulse of 0.1 s at 1 s (without it a trim with a zero residual would sit still).
 fn scenarios(quick: bool) -> [(&'static str, &'static str, Control, Vec<InputEvent>); 3] {
     let t0 = if quick { 2.0 } else { 5.0 };
@@ -617,6 +618,17 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
                 if t.state.is_none() {
                     return Ok(None);
                 }
+                // A commanded step runs until 30 s after its reference ramp ends (the ramp is
+                // stretched to the model's excess power: the +20 m/s step needs minutes, not
+                // the 20 s asked for; `ahv_dynamics::scenario`), at least `duration_s`; the
+                // quick run keeps its 10 s (and reports `not_tracked` where that is short).
+                let duration_s = match control {
+                    Control::Track(cmd) if !a.quick => match flight.tracking(&t, cmd) {
+                        Ok(c) => duration_s.max(cmd.step_time_s + c.ramp_s() + 30.0),
+                        Err(_) => duration_s,
+                    },
+                    _ => duration_s,
+                };
                 let opts = SimOptions {
                     duration_s,
                     inputs: inputs.clone(),
@@ -1086,8 +1098,10 @@ fn render_report(x: &ReportInputs<'_>) -> String {
             w,
             "\nScenarios from trim at point 1 (`ahv simulate --altitude-step-m 200`, \
              `--speed-step-m-s 20`, `--controller none`): the LQR tracks a commanded step by \
-             reference feedforward along a 20 s 1-cosine ramp (docs/dynamics.md); the open-loop run \
-             shows the unstable airframe leaving trim. Logs open in Foxglove (`/ahv/state`, \
+             reference feedforward along a 1-cosine ramp of 20 s, stretched so that it never asks for \
+             more than half the model's excess power (the +20 m/s step needs minutes: docs/dynamics.md \
+             §10); a run that ends off its command is `not_tracked`, with the reason below the table. \
+             The open-loop run shows the unstable airframe leaving trim. Logs open in Foxglove (`/ahv/state`, \
              `/ahv/command`).\n\n\
              | scenario | status | t end s | H − H_cmd at end m | V − V_cmd at end m/s | max abs ΔH m | max abs ΔV m/s | log | time histories |\n\
              |---|---|---|---|---|---|---|---|---|"
@@ -1111,12 +1125,25 @@ fn render_report(x: &ReportInputs<'_>) -> String {
                 sc.what,
                 s.status.as_str(),
                 fmt(Some(s.t_end_s), 2),
-                fmt(s.tracking.map(|r| r.altitude_error_m), 2),
-                fmt(s.tracking.map(|r| r.speed_error_m_s), 3),
+                fmt(s.tracking.as_ref().map(|r| r.altitude_error_m), 2),
+                fmt(s.tracking.as_ref().map(|r| r.speed_error_m_s), 3),
                 fmt(Some(s.max_altitude_deviation_m), 2),
                 fmt(Some(s.max_speed_deviation_m_s), 3),
                 stem = sc.stem,
             );
+        }
+        // Why a run did not end on its command (status `not_tracked`) or stopped early.
+        let mut first = true;
+        for sc in &run.scenarios {
+            if let Ok(s) = &sc.summary
+                && let Some(d) = &s.detail
+            {
+                if first {
+                    let _ = writeln!(w);
+                    first = false;
+                }
+                let _ = writeln!(w, "- {}: `{}`: {d}", sc.what, s.status.as_str());
+            }
         }
         if let Some(sc) = run.scenarios.first().filter(|sc| sc.summary.is_ok()) {
             let _ = writeln!(w, "\n![altitude step]({}.svg)\n", sc.stem);

@@ -211,6 +211,10 @@ pub enum SimStatus {
     LeftAtmosphere,
     /// The model has no value at the current point (a table model's hole).
     NoData,
+    /// Reached the duration off its command: a commanded step whose final state is outside
+    /// the tolerances of [`crate::scenario::TrackingReport::tracked`] (set on the summary by
+    /// [`SimulationSummary::with_tracking`]; the reason in `detail`).
+    NotTracked,
 }
 
 impl SimStatus {
@@ -224,6 +228,7 @@ impl SimStatus {
             Self::LimitExceeded => "limit_exceeded",
             Self::LeftAtmosphere => "left_atmosphere",
             Self::NoData => "no_data",
+            Self::NotTracked => "not_tracked",
         }
     }
 }
@@ -293,6 +298,19 @@ pub struct SimulationSummary {
     /// A commanded step's command and tracking errors at `t_end_s`
     /// ([`crate::scenario::TrackingController::report`]); `None` without a step.
     pub tracking: Option<crate::scenario::TrackingReport>,
+}
+
+impl SimulationSummary {
+    /// This summary with a commanded step's tracking report: a run that reached its duration
+    /// but ended off its command becomes `not_tracked`, with the report's reason as `detail`.
+    pub fn with_tracking(mut self, tracking: crate::scenario::TrackingReport) -> Self {
+        if self.status == SimStatus::Completed && !tracking.tracked {
+            self.status = SimStatus::NotTracked;
+            self.detail = tracking.reason.clone();
+        }
+        self.tracking = Some(tracking);
+        self
+    }
 }
 
 impl SimResult {

@@ -64,9 +64,46 @@ fn kept_rows<T>(x: Vec<T>, keep: &[bool]) -> Vec<T> {
         .collect()
 }
 
+/// Whether a column holds words, not numbers: a numpy array of strings or bytes, or a sequence
+/// with a `str`/`bytes` element or of `None` only (the dual-mode engine's `mode` column, with
+/// `None` where no mode was found). `ahv fit` leaves a CSV column with such cells out; so does
+/// [`read_table`].
+fn is_text_column(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
+    if let Ok(kind) = obj
+        .getattr("dtype")
+        .and_then(|d| d.getattr("kind"))
+        .and_then(|k| k.extract::<String>())
+    {
+        if kind == "U" || kind == "S" {
+            return Ok(true);
+        }
+        if kind != "O" {
+            return Ok(false);
+        }
+    }
+    if obj.is_instance_of::<pyo3::types::PyString>() {
+        return Ok(false);
+    }
+    let Ok(iter) = obj.try_iter() else {
+        return Ok(false);
+    };
+    let (mut words, mut all_none, mut any) = (false, true, false);
+    for x in iter {
+        let x = x?;
+        any = true;
+        if x.is_instance_of::<pyo3::types::PyString>() || x.is_instance_of::<pyo3::types::PyBytes>()
+        {
+            words = true;
+        }
+        all_none &= x.is_none();
+    }
+    Ok(words || (any && all_none))
+}
+
 /// Reads a dict of columns into a table; with `ok_only`, keeps the rows whose `status` is "ok".
 /// A column with a masked cell (a `numpy.ma.MaskedArray`) on a kept row is left out, as
-/// `ahv fit` leaves out a CSV column with an empty cell.
+/// `ahv fit` leaves out a CSV column with an empty cell; so is a column of words
+/// ([`is_text_column`], e.g. the engine sweep's `mode`), never an error.
 fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
     let status: Option<Vec<String>> = match d.get_item("status")? {
         Some(s) => Some(
@@ -88,7 +125,11 @@ fn read_table(d: &Bound<'_, PyDict>, ok_only: bool) -> PyResult<Table> {
         if name == "status" {
             continue;
         }
-        let (mut c, mut mask) = column_and_mask(&name, &v)?;
+        let (mut c, mut mask) = match column_and_mask(&name, &v) {
+            Ok(c) => c,
+            Err(_) if is_text_column(&v)? => continue,
+            Err(e) => return Err(e),
+        };
         if let Some(m) = &mask
             && m.len() != c.len()
         {
