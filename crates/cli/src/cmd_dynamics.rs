@@ -917,9 +917,11 @@ pub(crate) fn simulate_to_files(
     }
     .map_err(crate::util::pipeline_error)?;
     pb.finish_and_clear();
-    let summary = SimulationSummary {
-        tracking: tracking.map(|c| c.report(&flight.vehicle, &res)),
-        ..res.summary(t)
+    let summary = match tracking {
+        Some(c) => res
+            .summary(t)
+            .with_tracking(c.report(&flight.vehicle, &res)),
+        None => res.summary(t),
     };
     if let Some(path) = plot {
         let title = format!(
