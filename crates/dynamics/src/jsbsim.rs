@@ -123,6 +123,15 @@ fn f(v: f64) -> String {
     number(v)
 }
 
+/// Text for an XML element or comment: `&`, `<`, `>` escaped, and no `--` (which may not
+/// appear in a comment).
+fn text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace("--", "- -")
+}
+
 /// Writes the JSBSim root folder's files for `model` as the aircraft `name`, with the initial
 /// state `init` if given.
 ///
@@ -721,7 +730,7 @@ fn aircraft_xml(
     }
     format!(
         r#"<?xml version="1.0"?>
-<!-- Written by `ahv export jsbsim` from the model {src:?} ({fmt}).
+<!-- Written by `ahv export jsbsim` from the model "{src}" ({fmt}).
      The coefficients of the model (Li, Lin & Xu 2011, Eqs. 2-17) as JSBSim functions, in the
      model's atmosphere and on the model's planet (../../planet.xml); SI inside the functions,
      feet, slugs and pounds where JSBSim reads them. Contract properties: fcs/elevator-cmd-norm
@@ -784,7 +793,7 @@ fn aircraft_xml(
   </external_reactions>
 </fdm_config>
 "#,
-        src = l.source,
+        src = text(&l.source),
         fmt = l.format,
         s = f(v.s_m2 / ft2),
         b = f(v.b_m / FT_M),
@@ -876,7 +885,8 @@ fn script_xml(name: &str, u: &Controls) -> String {
     format!(
         r#"<?xml version="1.0"?>
 <!-- Written by `ahv export jsbsim`: {name} from ahv's trim, the trim controls held, 10 s.
-     Run from the root folder: JSBSim --root=. --script=scripts/{name}.xml -->
+     Run from the root folder with the JSBSim program: JSBSim, option root = ., option
+     script = scripts/{name}.xml (two dashes may not appear in an XML comment). -->
 <runscript name="{name} from ahv trim">
   <use aircraft="{name}" initialize="trim"/>
   <run start="0.0" end="10.0" dt="0.001">

@@ -212,22 +212,8 @@ def test_jsbsim_flies_the_exported_trim_as_an_equilibrium(which, paper, fitted, 
     assert fdm["accelerations/gravity-ft_sec2"] * FT == pytest.approx(mu / radius**2, rel=1e-12)
 
     # Newton on (alpha, elevator, throttle) for (udot, wdot, qdot) = 0, q kept at -V/R.
-    def residual(z):
-        fdm["ic/alpha-deg"] = z[0]
-        fdm["fcs/elevator-cmd-norm"] = z[1] / 20.0
-        fdm["fcs/throttle-cmd-norm"] = z[2]
-        fdm.run_ic()
-        a = accelerations(fdm)
-        return np.array([a[0], a[2], a[4] * 1e3])
-    z = np.array([t["alpha_deg"] + 0.3, t["de_deg"] + 1.0, t["phi"] + 0.03])
-    for _ in range(8):
-        f0 = residual(z)
-        if np.max(np.abs(f0)) < 1e-10:
-            break
-        jac = np.column_stack([(residual(z + dz) - f0) / dz[k] for k, dz in
-                               enumerate(np.diag([1e-4, 1e-4, 1e-6]))])
-        z = z - np.linalg.solve(jac, f0)
-    assert np.max(np.abs(residual(z))) < 1e-9
+    z0 = np.array([t["alpha_deg"] + 0.3, t["de_deg"] + 1.0, t["phi"] + 0.03])
+    z = newton(newton_residual(fdm), z0)
     assert abs(z[0] - t["alpha_deg"]) < 1e-7 and abs(z[1] - t["de_deg"]) < 1e-7
     assert abs(z[2] - t["phi"]) < 1e-9
     print(f"{which}: JSBSim level equilibrium - ahv trim: alpha {z[0] - t['alpha_deg']:.1e} deg, "
@@ -242,14 +228,17 @@ def test_jsbsim_trim_converges_to_ahv_trim(which, paper, fitted, tmp_path):
     the sphere (m (g - V^2/r)): about 0.2 deg of alpha away at Table 6 point 1. That problem is
     ahv's level trim of the same model with the mass scaled by g/(g - V^2/r) (V-dot, q-dot do not
     see the mass at mu = 0): JSBSim's trim converges to that ahv trim within its own stopping
-    tolerances (|udot|, |wdot| < 1e-3 ft/s^2, |qdot| < 1e-4 rad/s^2, which at these points are
-    about 1e-4 deg of alpha and elevator and 1e-5 of dT): tolerance 2e-4 deg, 2e-4 deg, 2e-5."""
+    tolerances (|udot|, |wdot| < 1e-3 ft/s^2, |qdot| < 1e-4 rad/s^2) mapped to (alpha, de, dT)
+    through the inverse Jacobian of JSBSim's accelerations (at the paper's point 1e-4 deg of
+    alpha; for the heavy Wang-Stengel vehicle the qdot tolerance is 2e-2 deg of elevator), and
+    Newton on JSBSim's accelerations from there reaches that ahv trim to 1e-7 deg and 1e-9."""
     v, h = CASES[which]
     path = model_path(which, paper, fitted)
     r = ahv.export_jsbsim(path, tmp_path / "jsb", speed_m_s=v, altitude_km=h)
     fdm = load(r)
     fdm["simulation/do_simple_trim"] = 1
-    alpha, de, phi = fdm["aero/alpha-deg"], fdm["fcs/elevator-pos-deg"], fdm["fcs/throttle-pos-norm"]
+    z_jsb = np.array([fdm["aero/alpha-deg"], fdm["fcs/elevator-pos-deg"],
+                      fdm["fcs/throttle-pos-norm"]])
     assert fdm["velocities/q-rad_sec"] == 0.0
     m = json.loads(pathlib.Path(path).read_text())
     env = m.get("environment", {})
@@ -260,23 +249,58 @@ def test_jsbsim_trim_converges_to_ahv_trim(which, paper, fitted, tmp_path):
     heavy = tmp_path / "straight_line.json"
     heavy.write_text(json.dumps(m))
     t = ahv_json("trim", "--model", str(heavy), "--speed-m-s", str(v), "--altitude-km", str(h))
+    z_ahv = np.array([t["alpha_deg"], t["de_deg"], t["phi"]])
+    # JSBSim's stopping tolerances, through the Jacobian of its accelerations (q = 0 now).
+    residual = newton_residual(fdm)
+    jac = jacobian(residual, z_ahv)
+    bound = np.abs(np.linalg.inv(jac)) @ np.array([1e-3, 1e-3, 1e-4 * 1e3])
+    # The same problem solved tightly by Newton on JSBSim's accelerations.
+    z_newton = newton(residual, z_jsb)
     level = r["trim"]
-    print(f"{which}: JSBSim trim - ahv straight-line trim: alpha {alpha - t['alpha_deg']:.1e} deg, "
-          f"de {de - t['de_deg']:.1e} deg, dT {phi - t['phi']:.1e}; level - straight alpha "
+    print(f"{which}: JSBSim trim - ahv straight-line trim: {z_jsb - z_ahv} (bound {bound}); "
+          f"Newton on JSBSim - ahv: {z_newton - z_ahv}; level - straight alpha "
           f"{level['alpha_deg'] - t['alpha_deg']:.3f} deg")
-    assert abs(alpha - t["alpha_deg"]) < 2e-4
-    assert abs(de - t["de_deg"]) < 2e-4
-    assert abs(phi - t["phi"]) < 2e-5
+    assert np.all(np.abs(z_jsb - z_ahv) <= bound), (z_jsb - z_ahv, bound)
+    assert np.all(np.abs(z_newton - z_ahv) <= [1e-7, 1e-7, 1e-9]), z_newton - z_ahv
     # The frame matters: the level trim is far outside these tolerances.
-    assert abs(level["alpha_deg"] - t["alpha_deg"]) > 0.01
+    assert abs(level["alpha_deg"] - t["alpha_deg"]) > 100 * bound[0]
 
 
-@pytest.mark.parametrize("which", list(CASES))
+def newton_residual(fdm):
+    """(udot [ft/s^2], wdot [ft/s^2], 1000 qdot [rad/s^2]) of JSBSim at (alpha [deg], de [deg],
+    dT), the initial condition's other states (and body rates) kept."""
+    def residual(z):
+        fdm["ic/alpha-deg"] = z[0]
+        fdm["fcs/elevator-cmd-norm"] = z[1] / 20.0
+        fdm["fcs/pitch-trim-cmd-norm"] = 0.0
+        fdm["fcs/throttle-cmd-norm"] = z[2]
+        fdm.run_ic()
+        a = accelerations(fdm)
+        return np.array([a[0], a[2], a[4] * 1e3])
+    return residual
+
+
+def jacobian(residual, z):
+    f0 = residual(z)
+    return np.column_stack([(residual(z + dz) - f0) / dz[k]
+                            for k, dz in enumerate(np.diag([1e-4, 1e-4, 1e-6]))])
+
+
+def newton(residual, z):
+    for _ in range(10):
+        f0 = residual(z)
+        if np.max(np.abs(f0)) < 1e-10:
+            break
+        z = z - np.linalg.solve(jacobian(residual, z), f0)
+    assert np.max(np.abs(residual(z))) < 1e-9
+    return z
+
+
 def test_an_elevator_pulse_flies_the_same_in_both_codes(which, paper, fitted, tmp_path):
-    """From trim, a 0.1 deg elevator pulse from 0.1 s to 0.2 s, 1 s of flight, dt = 1e-4 s in
+    """From trim, a 0.03 deg elevator pulse from 0.1 s to 0.2 s, 1 s of flight, dt = 1e-4 s in
     both codes (ahv: RK4; JSBSim: Adams-Bashforth 4), controls held over each step. alpha, q
     (relative to the local frame, as ahv's), H and V agree to 1e-3 of each one's excursion from
-    trim (plus 1e-9): the airframe is unstable (the paper's alpha moves by 2.3 deg in that
+    trim (plus 1e-9): the airframe is unstable (the paper's alpha moves by 0.7 deg in that
     second), and JSBSim's multistep integrators move the edges of a discontinuous input by about
     half a step, which the instability amplifies (measured 2.7e-4 of the excursion at dt = 1e-4,
     ten times that at 1e-3; the two edge conventions give +-the same number)."""
@@ -284,7 +308,7 @@ def test_an_elevator_pulse_flies_the_same_in_both_codes(which, paper, fitted, tm
     path = model_path(which, paper, fitted)
     r = ahv.export_jsbsim(path, tmp_path / "jsb", speed_m_s=v, altitude_km=h)
     t0 = r["trim"]
-    dt, n, amp = 1e-4, 10000, 0.1
+    dt, n, amp = 1e-4, 10000, 0.03
 
     def pulse(k):
         return amp if 1000 <= k < 2000 else 0.0

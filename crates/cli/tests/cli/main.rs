@@ -8,6 +8,7 @@ mod components;
 mod config;
 mod dynamics;
 mod engine;
+mod export;
 mod fit;
 mod geometry;
 mod reports;

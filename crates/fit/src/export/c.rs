@@ -136,20 +136,27 @@ pub fn generate(l: &Lowered, name: &str) -> Result<CFiles> {
         }
     }
     body.push_str("    return outside;\n");
+    // The helper only when a term uses it (an unused static function is a warning).
+    let powi = if body.contains(&format!("{name}_powi(")) {
+        format!(
+            "/* x^n by binary exponentiation, in the order of Rust's powi (libgcc's __powidf2). */\n\
+             static double {name}_powi(double x, int n)\n{{\n\
+             \x20   unsigned int b = n < 0 ? 0u - (unsigned int)n : (unsigned int)n;\n\
+             \x20   double r = (b & 1u) ? x : 1.0;\n\
+             \x20   while (b >>= 1) {{\n\
+             \x20       x = x * x;\n\
+             \x20       if (b & 1u) r = r * x;\n\
+             \x20   }}\n\
+             \x20   return n < 0 ? 1.0 / r : r;\n}}\n\n"
+        )
+    } else {
+        String::new()
+    };
     let source = format!(
         "/* {name}.c: the coefficients of the model {src:?} ({fmt}), written by `ahv export c`\n\
          * (see {name}.h). Compile as C99 without -ffast-math: the arithmetic is the model's, in\n\
          * its order. */\n\
-         #include <math.h>\n#include \"{name}.h\"\n\n\
-         /* x^n by binary exponentiation, in the order of Rust's powi (libgcc's __powidf2). */\n\
-         static double {name}_powi(double x, int n)\n{{\n\
-         \x20   unsigned int b = n < 0 ? 0u - (unsigned int)n : (unsigned int)n;\n\
-         \x20   double r = (b & 1u) ? x : 1.0;\n\
-         \x20   while (b >>= 1) {{\n\
-         \x20       x = x * x;\n\
-         \x20       if (b & 1u) r = r * x;\n\
-         \x20   }}\n\
-         \x20   return n < 0 ? 1.0 / r : r;\n}}\n\n\
+         #include <math.h>\n#include \"{name}.h\"\n\n{powi}\
          int {name}_eval(const {name}_inputs *in, {name}_coefficients *out)\n{{\n{body}}}\n",
         src = l.source,
         fmt = l.format,
