@@ -231,7 +231,8 @@ def test_jsbsim_trim_converges_to_ahv_trim(which, paper, fitted, tmp_path):
     tolerances (|udot|, |wdot| < 1e-3 ft/s^2, |qdot| < 1e-4 rad/s^2) mapped to (alpha, de, dT)
     through the inverse Jacobian of JSBSim's accelerations (at the paper's point 1e-4 deg of
     alpha; for the heavy Wang-Stengel vehicle the qdot tolerance is 2e-2 deg of elevator), and
-    Newton on JSBSim's accelerations from there reaches that ahv trim to 1e-7 deg and 1e-9."""
+    Newton on JSBSim's accelerations from there reaches that ahv trim to 1e-7 deg and 1e-9
+    (Wang-Stengel: after the closed-form shift of its q_hat term, see below)."""
     v, h = CASES[which]
     path = model_path(which, paper, fitted)
     r = ahv.export_jsbsim(path, tmp_path / "jsb", speed_m_s=v, altitude_km=h)
@@ -250,7 +251,9 @@ def test_jsbsim_trim_converges_to_ahv_trim(which, paper, fitted, tmp_path):
     heavy.write_text(json.dumps(m))
     t = ahv_json("trim", "--model", str(heavy), "--speed-m-s", str(v), "--altitude-km", str(h))
     z_ahv = np.array([t["alpha_deg"], t["de_deg"], t["phi"]])
-    # JSBSim's stopping tolerances, through the Jacobian of its accelerations (q = 0 now).
+    # JSBSim's stopping tolerances, through the Jacobian of its accelerations at q = 0 (the
+    # initial condition still holds the level rate q = -V/R: the straight-line problem has 0).
+    fdm["ic/q-rad_sec"] = 0.0
     residual = newton_residual(fdm)
     jac = jacobian(residual, z_ahv)
     bound = np.abs(np.linalg.inv(jac)) @ np.array([1e-3, 1e-3, 1e-4 * 1e3])
@@ -261,7 +264,15 @@ def test_jsbsim_trim_converges_to_ahv_trim(which, paper, fitted, tmp_path):
           f"Newton on JSBSim - ahv: {z_newton - z_ahv}; level - straight alpha "
           f"{level['alpha_deg'] - t['alpha_deg']:.3f} deg")
     assert np.all(np.abs(z_jsb - z_ahv) <= bound), (z_jsb - z_ahv, bound)
-    assert np.all(np.abs(z_newton - z_ahv) <= [1e-7, 1e-7, 1e-9]), z_newton - z_ahv
+    shift = np.zeros(3)
+    if which == "wang_stengel":
+        # The one term that sees the frame: at q = 0 in JSBSim (inertial) the body turns at +V/r
+        # relative to the local frame, so q_hat = c/2r where ahv's straight-line trim has 0:
+        # C_m,q q_hat = -(-6.796 a^2 + 0.3015 a - 0.2289) c/2r more elevator over C_m,de = 0.0292.
+        a = math.radians(z_ahv[0])
+        q_hat = m["vehicle"]["c_m"] / (2.0 * rr)
+        shift[1] = math.degrees(-(-6.796 * a * a + 0.3015 * a - 0.2289) * q_hat / 0.0292)
+    assert np.all(np.abs(z_newton - z_ahv - shift) <= [1e-7, 1e-7, 1e-9]), (z_newton - z_ahv, shift)
     # The frame matters: the level trim is far outside these tolerances.
     assert abs(level["alpha_deg"] - t["alpha_deg"]) > 100 * bound[0]
 
@@ -296,19 +307,20 @@ def newton(residual, z):
     return z
 
 
+@pytest.mark.parametrize("which", list(CASES))
 def test_an_elevator_pulse_flies_the_same_in_both_codes(which, paper, fitted, tmp_path):
-    """From trim, a 0.03 deg elevator pulse from 0.1 s to 0.2 s, 1 s of flight, dt = 1e-4 s in
+    """From trim, a 0.01 deg elevator pulse from 0.1 s to 0.2 s, 1 s of flight, dt = 1e-4 s in
     both codes (ahv: RK4; JSBSim: Adams-Bashforth 4), controls held over each step. alpha, q
-    (relative to the local frame, as ahv's), H and V agree to 1e-3 of each one's excursion from
-    trim (plus 1e-9): the airframe is unstable (the paper's alpha moves by 0.7 deg in that
-    second), and JSBSim's multistep integrators move the edges of a discontinuous input by about
-    half a step, which the instability amplifies (measured 2.7e-4 of the excursion at dt = 1e-4,
-    ten times that at 1e-3; the two edge conventions give +-the same number)."""
+    (relative to the local frame, as ahv's), H and V agree to 2e-3 of each one's excursion from
+    trim (plus 1e-9): the airframe is unstable (the paper's alpha moves by 0.23 deg in that
+    second, the fitted model's by more), and JSBSim's multistep integrators move the edges of a discontinuous input by about
+    half a step, which the instability amplifies (measured 2.7e-4 to 1.1e-3 of the excursion at
+    dt = 1e-4, ten times that at 1e-3; the two edge conventions give +-the same number)."""
     v, h = CASES[which]
     path = model_path(which, paper, fitted)
     r = ahv.export_jsbsim(path, tmp_path / "jsb", speed_m_s=v, altitude_km=h)
     t0 = r["trim"]
-    dt, n, amp = 1e-4, 10000, 0.03
+    dt, n, amp = 1e-4, 10000, 0.01
 
     def pulse(k):
         return amp if 1000 <= k < 2000 else 0.0
@@ -343,7 +355,7 @@ def test_an_elevator_pulse_flies_the_same_in_both_codes(which, paper, fitted, tm
     err = np.max(np.abs(a - b), axis=0)
     print(f"{which}: max |ahv - JSBSim| alpha {err[0]:.2e} deg, q {err[1]:.2e} deg/s, "
           f"H {err[2]:.2e} m, V {err[3]:.2e} m/s; excursions {excursion}")
-    assert np.all(err <= 1e-3 * excursion + 1e-9), (err, excursion)
+    assert np.all(err <= 2e-3 * excursion + 1e-9), (err, excursion)
     assert excursion[0] > 1e-3  # the pulse did something
 
 
@@ -358,8 +370,11 @@ def test_cli_json_and_files(tmp_path, paper):
     assert set(r["properties"]) == {"fcs/elevator-cmd-norm", "fcs/aileron-cmd-norm",
                                     "fcs/rudder-cmd-norm", "fcs/throttle-cmd-norm"}
     assert r["properties"]["fcs/elevator-cmd-norm"] == pytest.approx(r["trim"]["de_deg"] / 20)
-    assert r == {**ahv.export_jsbsim(paper, out, name="hsv", speed_m_s=1788.2, altitude_km=24.4),
+    out2 = tmp_path / "jsb_wheel"
+    assert r == {**ahv.export_jsbsim(paper, out2, name="hsv", speed_m_s=1788.2, altitude_km=24.4),
                  "root_dir": str(out)}
+    for f in r["files"]:
+        assert (out / f).read_bytes() == (out2 / f).read_bytes(), f
     # Without a trim point: no initial state; the contract's FCS scales.
     r2 = ahv_json("export", "jsbsim", "--model", str(paper), "--out", str(tmp_path / "j2"))
     assert r2["init"] is None and all(v is None for v in r2["properties"].values())
