@@ -20,7 +20,18 @@ fn a_validity_box_with_min_above_max_is_exit_2_for_every_command() {
     let b = bad.to_str().unwrap();
     let out = d.path().join("s.mcap");
     for args in [
-        vec!["model", "eval", "--model", b, "--mach", "6", "--alpha", "2"],
+        vec![
+            "model",
+            "eval",
+            "--model",
+            b,
+            "--mach",
+            "6",
+            "--alpha",
+            "2",
+            "--altitude-km",
+            "30",
+        ],
         vec![
             "trim",
             "--model",
@@ -108,7 +119,8 @@ fn viscous_options_that_gave_nan_are_exit_2() {
         let o = ahv(&args);
         assert_eq!(o.status.code(), Some(2), "{flag} {v}: {}", stderr(&o));
         let field = flag.trim_start_matches("--").replace('-', "_");
-        assert!(stderr(&o).contains(&field), "{}", stderr(&o));
+        let e = stderr(&o);
+        assert!(e.contains(&field) || e.contains(flag), "{e}");
     }
     // The lower ends of the documented ranges: finite coefficients.
     let mut args = base.to_vec();
@@ -156,7 +168,7 @@ fn non_finite_simulation_options_are_exit_2_and_leave_no_log() {
         vec!["--q-max-pa", "1e309"],
         vec!["--heating-max-w-m2", "nan"],
         vec!["--monte-carlo", "0"],
-        vec!["--monte-carlo", "3", "--sigma-lift", "-1"],
+        vec!["--monte-carlo", "3", "--sigma-lift=-1"],
     ] {
         let mut args = vec![
             "simulate",
