@@ -19,8 +19,8 @@ use crate::pipeline::{
 };
 use ahv_dynamics::corridor::CorridorOptions;
 use ahv_fit::fitset::Table;
-use ahv_fit::validate::CoefficientValidation;
 use ahv_fit::search::{SearchAll, SearchOptions, search_all};
+use ahv_fit::validate::CoefficientValidation;
 use ahv_fit::{Design, FitOptions, VehicleData, least_squares};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -32,7 +32,10 @@ use std::collections::BTreeMap;
 /// An altitude outside US76's 0–86 km.
 pub fn mass_flow_scale(lo_km: f64, hi_km: f64) -> Result<String> {
     let w = Error::wrap(Step::Fit);
-    let (lo, hi) = (lo_km.min(hi_km), lo_km.max(hi_km).max(lo_km.min(hi_km) + 1.0));
+    let (lo, hi) = (
+        lo_km.min(hi_km),
+        lo_km.max(hi_km).max(lo_km.min(hi_km) + 1.0),
+    );
     let h0 = (0.5 * (lo + hi)).round();
     let n = ((hi - lo) * 8.0).ceil() as usize + 1;
     let mut data = Vec::with_capacity(n * 5);
@@ -73,7 +76,9 @@ pub fn mass_flow_scale(lo_km: f64, hi_km: f64) -> Result<String> {
 pub fn search_options_for(engine: &Table, opts: &SearchOptions) -> Result<SearchOptions> {
     let mut o = opts.clone();
     if o.mass_flow_scale.is_none() {
-        let h = engine.column("altitude_km").map_err(Error::wrap(Step::Fit))?;
+        let h = engine
+            .column("altitude_km")
+            .map_err(Error::wrap(Step::Fit))?;
         let lo = h.iter().cloned().fold(f64::INFINITY, f64::min);
         let hi = h.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         if lo <= hi {
@@ -91,8 +96,7 @@ pub fn search_tables(
     fit_opts: &FitOptions,
 ) -> Result<SearchAll> {
     let o = search_options_for(engine, opts)?;
-    search_all(aero, engine, VehicleData::paper(43.0), &o, fit_opts)
-        .map_err(Error::wrap(Step::Fit))
+    search_all(aero, engine, VehicleData::paper(43.0), &o, fit_opts).map_err(Error::wrap(Step::Fit))
 }
 
 /// The structure search on two databases (step `fit`).
@@ -192,7 +196,8 @@ pub fn validation_set(
         .collect();
     let engine_points: Vec<EngineGrid> = (0..n_engine)
         .map(|_| {
-            let [mach, alpha_deg, beta_deg, altitude_km, phi] = engine.axes().map(|ax| vec![draw(ax)]);
+            let [mach, alpha_deg, beta_deg, altitude_km, phi] =
+                engine.axes().map(|ax| vec![draw(ax)]);
             EngineGrid {
                 mach,
                 alpha_deg,
@@ -424,6 +429,59 @@ pub fn comparison_markdown(cols: &[FitColumn<'_>], validation_note: &str) -> Str
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// On the standard-fidelity databases of the default vehicle, the searched structures are
+    /// never worse than the extended paper structures on held-out RE (random off-grid points),
+    /// coefficient by coefficient; and the odd coefficients are exactly odd.
+    #[test]
+    fn searched_is_never_worse_than_the_paper_structure_off_grid() {
+        use crate::study::Fidelity;
+        let p = Pipeline::default_vehicle().unwrap();
+        let (ag, eg) = (
+            Fidelity::Standard.aero_grid(),
+            Fidelity::Standard.engine_grid(),
+        );
+        let (a, e) = (
+            p.aero_database(&ag).unwrap(),
+            p.engine_database(&eg).unwrap(),
+        );
+        let opts = FitOptions::default();
+        let set = ahv_fit::FitSet::from_toml_str(ahv_fit::fitset::EXTENDED_FITS_TOML).unwrap();
+        let paper = crate::pipeline::fit_databases(&a, &e, &set, &opts).unwrap();
+        let s = search_databases(&a, &e, &SearchOptions::default(), &opts).unwrap();
+        let vs = validation_set(&p, &ag, &eg, 108, 200, 7).unwrap();
+        let vp = ahv_fit::validate::validate(&paper.model, &vs.aero, &vs.engine);
+        let vq = ahv_fit::validate::validate(&s.fits.model, &vs.aero, &vs.engine);
+        for name in ahv_fit::COEFFICIENTS {
+            let (rp, rq) = (vp[name].re_percent.unwrap(), vq[name].re_percent.unwrap());
+            assert!(rq <= rp, "{name}: searched {rq} % > paper structure {rp} %");
+        }
+        let m = &s.fits.model;
+        let x = ahv_fit::ModelInputs {
+            mach: 6.3,
+            alpha_deg: 2.7,
+            beta_deg: 3.1,
+            de1_deg: 7.0,
+            de2_deg: -4.5,
+            dr_deg: 6.0,
+            altitude_km: 28.0,
+            phi: 0.4,
+        };
+        let xf = ahv_fit::ModelInputs {
+            beta_deg: -3.1,
+            de1_deg: -4.5,
+            de2_deg: 7.0,
+            dr_deg: -6.0,
+            ..x
+        };
+        let (o, of) = (m.eval(&x), m.eval(&xf));
+        assert_eq!(of.c_side, -o.c_side);
+        assert_eq!(of.c_roll, -o.c_roll);
+        assert_eq!(of.c_yaw, -o.c_yaw);
+        assert_eq!(of.c_lift_a, o.c_lift_a);
+        assert_eq!(of.c_pitch_a, o.c_pitch_a);
+        assert_eq!(of.c_thrust_c, o.c_thrust_c);
+    }
 
     /// The scale follows ρ a of US76 to 2e-4 relative over 20–36 km (the fit's residual; the
     /// reference is ahv-gas's US76, itself checked against `ambiance` in the Python tests).

@@ -7,8 +7,7 @@ use crate::util::{atomic_write, input_error, pipeline_error, print_json, print_t
 use ahv::fit::search::SearchOptions;
 use ahv::fit::validate::{CoefficientValidation, validate};
 use ahv::fit::{
-    AnyModel, FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table,
-    report_markdown,
+    AnyModel, FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table, report_markdown,
 };
 use ahv::fitcheck::{ControlSummary, FitColumn, comparison_markdown, control_markdown};
 use ahv::pipeline::{AeroGrid, EngineGrid, FlightModel, Pipeline};
@@ -198,8 +197,8 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
     let _ = aero_rows;
     // Vehicle data: the paper's Table 2 (the default vehicle's mass and reference values).
     let fixed = |set: &FitSet| -> Result<FitAll> {
-        let mut all = fit_all(&aero_t, &engine_t, set, VehicleData::paper(43.0), &opts)
-            .map_err(fit_error)?;
+        let mut all =
+            fit_all(&aero_t, &engine_t, set, VehicleData::paper(43.0), &opts).map_err(fit_error)?;
         all.model.description = describe("least-squares fits of Eqs. 2-13", &aero_t, &engine_t);
         Ok(all)
     };
@@ -211,8 +210,8 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
             mass_flow_scale: None,
         };
         so.check().map_err(fit_error)?;
-        let mut s = ahv::fitcheck::search_tables(&aero_t, &engine_t, &so, &opts)
-            .map_err(pipeline_error)?;
+        let mut s =
+            ahv::fitcheck::search_tables(&aero_t, &engine_t, &so, &opts).map_err(pipeline_error)?;
         s.fits.model.description = describe(
             &format!(
                 "searched structures (OMP, <= {} terms, degree {}, {}-fold grouped CV)",
@@ -247,24 +246,24 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
         if let Some(s) = &search {
             cols.push(("searched", &s.fits));
         }
-        let vals: Vec<Option<BTreeMap<String, CoefficientValidation>>> =
-            if a.validation_points > 0 {
-                let (ag, eg) = boxes(&aero_t, &engine_t)?;
-                let vs = ahv::fitcheck::validation_set(
-                    &pipeline,
-                    &ag,
-                    &eg,
-                    a.validation_points,
-                    a.validation_points,
-                    VALIDATION_SEED,
-                )
-                .map_err(pipeline_error)?;
-                cols.iter()
-                    .map(|(_, f)| Some(validate(&f.model, &vs.aero, &vs.engine)))
-                    .collect()
-            } else {
-                vec![None; cols.len()]
-            };
+        let vals: Vec<Option<BTreeMap<String, CoefficientValidation>>> = if a.validation_points > 0
+        {
+            let (ag, eg) = boxes(&aero_t, &engine_t)?;
+            let vs = ahv::fitcheck::validation_set(
+                &pipeline,
+                &ag,
+                &eg,
+                a.validation_points,
+                a.validation_points,
+                VALIDATION_SEED,
+            )
+            .map_err(pipeline_error)?;
+            cols.iter()
+                .map(|(_, f)| Some(validate(&f.model, &vs.aero, &vs.engine)))
+                .collect()
+        } else {
+            vec![None; cols.len()]
+        };
         let note = if a.validation_points > 0 {
             format!(
                 "on {} aero and {} engine points drawn uniformly inside the tables' box (ChaCha8 \
@@ -274,7 +273,9 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
                 a.validation_points,
                 a.config
                     .as_ref()
-                    .map_or("the default vehicle".to_string(), |p| p.display().to_string())
+                    .map_or("the default vehicle".to_string(), |p| p
+                        .display()
+                        .to_string())
             )
         } else {
             "not computed (--validation-points 0).".to_string()
@@ -374,11 +375,13 @@ fn control_section(
     cols: &[(&str, &FitAll)],
     written: &FitAll,
 ) -> Result<String> {
-    let table = crate::cmd_model::table_model_of(aero, Some(engine), written.model.vehicle.clone())?;
+    let table =
+        crate::cmd_model::table_model_of(aero, Some(engine), written.model.vehicle.clone())?;
     let eng = p.engine().map_err(pipeline_error)?.clone();
     let (v, h) = ahv::study::Fidelity::Standard.corridor_axes();
     let summary = |m: AnyModel| -> Result<ControlSummary> {
-        let f = FlightModel::new(m, &Default::default(), Some(eng.clone())).map_err(pipeline_error)?;
+        let f =
+            FlightModel::new(m, &Default::default(), Some(eng.clone())).map_err(pipeline_error)?;
         ahv::fitcheck::control_summary(&f, &v, &h).map_err(pipeline_error)
     };
     let reference = summary(AnyModel::Table(table))?;
@@ -423,9 +426,7 @@ pub(crate) fn write_outputs_with(
         );
         if !extra.is_empty() {
             // After the first table (before `## Warnings` / `## Coefficients`).
-            let at = md
-                .find("\n## ")
-                .map_or(md.len(), |k| k + 1);
+            let at = md.find("\n## ").map_or(md.len(), |k| k + 1);
             md.insert_str(at, &format!("{}\n", extra.trim_start_matches('\n')));
         }
         atomic_write(report, md.as_bytes())?;

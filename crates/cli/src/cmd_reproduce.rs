@@ -934,20 +934,27 @@ struct ReportInputs<'a> {
 
 /// The control summary of a model from its trims (short-period pole linearized at each
 /// trimmed point) and its corridor area.
-fn control_of(flight: &FlightModel, trims: &[TrimResult], corridor_area: f64) -> Result<ControlSummary> {
+fn control_of(
+    flight: &FlightModel,
+    trims: &[TrimResult],
+    corridor_area: f64,
+) -> Result<ControlSummary> {
     let points = trims
         .iter()
         .enumerate()
         .map(|(k, t)| {
             let r = t.root;
             let sp = if t.state.is_some() && t.controls.is_some() {
-                flight.linearize(FlightPoint::TABLE6[k]).ok().and_then(|(_, lin)| {
-                    lin.modes
-                        .iter()
-                        .filter(|m| m.name == "short_period")
-                        .map(|m| m.re)
-                        .reduce(f64::max)
-                })
+                flight
+                    .linearize(FlightPoint::TABLE6[k])
+                    .ok()
+                    .and_then(|(_, lin)| {
+                        lin.modes
+                            .iter()
+                            .filter(|m| m.name == "short_period")
+                            .map(|m| m.re)
+                            .reduce(f64::max)
+                    })
             } else {
                 None
             };

@@ -348,19 +348,6 @@ impl Grams {
             yy: vec![vec![0.0; targets]; folds],
         }
     }
-    fn add(&mut self, o: &Grams) {
-        for (a, b) in self.g.iter_mut().zip(&o.g) {
-            a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
-        }
-        for (a, b) in self.b.iter_mut().zip(&o.b) {
-            for (a, b) in a.iter_mut().zip(b) {
-                a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
-            }
-        }
-        for (a, b) in self.yy.iter_mut().zip(&o.yy) {
-            a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
-        }
-    }
     /// The full-data Gram and Xᵀy of target `t` (sum over folds, fold order).
     fn total(&self, t: usize) -> (Vec<f64>, Vec<f64>, f64) {
         let mut g = vec![0.0; self.p * self.p];
@@ -390,7 +377,9 @@ pub fn fold_of_rows(table: &Table, folds: usize) -> Vec<usize> {
         .collect()
 }
 
-/// Accumulates the Grams of `terms` on `table` for `targets`, rows in fold `fold[r]`.
+/// Accumulates the Grams of `terms` on `table` for `targets`, rows in fold `fold[r]`: per fold,
+/// chunks of [`CHUNK`] of its rows (in row order), each the augmented design A = [X | Y] and
+/// its AᵀA by faer's matmul (`Par::Seq`), summed in chunk order.
 fn accumulate(
     table: &Table,
     terms: &[String],
@@ -398,56 +387,77 @@ fn accumulate(
     fold: &[usize],
     folds: usize,
 ) -> Result<Grams> {
+    use faer::linalg::matmul::matmul;
+    use faer::{Accum, Mat, MatRef, Par};
     let list = TermList::from_strings(terms, &VARIABLES)?;
     let p = list.len();
+    let nt = targets.len();
+    let q = p + nt;
     let n = table.rows();
     let zeros = vec![0.0; n];
     let cols: Vec<&[f64]> = VARIABLES
         .iter()
         .map(|v| table.column(v).unwrap_or(&zeros))
         .collect();
-    let chunk = |c: usize| -> Result<Grams> {
-        let (lo, hi) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
-        let sub: Vec<&[f64]> = cols.iter().map(|s| &s[lo..hi]).collect();
-        let (rows, x) = list.design_row_major(&sub)?;
-        let mut gr = Grams::zero(p, folds, targets.len());
-        for r in 0..rows {
-            let f = fold[lo + r];
-            let row = &x[r * p..(r + 1) * p];
-            let g = &mut gr.g[f];
-            for i in 0..p {
-                let xi = row[i];
-                let gi = &mut g[i * p..(i + 1) * p];
-                for j in i..p {
-                    gi[j] += xi * row[j];
-                }
-            }
-            for (t, y) in targets.iter().enumerate() {
-                let yv = y[lo + r];
-                gr.b[f][t].iter_mut().zip(row).for_each(|(b, x)| *b += x * yv);
-                gr.yy[f][t] += yv * yv;
-            }
+    let mut rows_of: Vec<Vec<usize>> = vec![vec![]; folds];
+    for (r, f) in fold.iter().enumerate() {
+        rows_of[*f].push(r);
+    }
+    let jobs: Vec<(usize, &[usize])> = rows_of
+        .iter()
+        .enumerate()
+        .flat_map(|(f, rows)| rows.chunks(CHUNK).map(move |c| (f, c)))
+        .collect();
+    let chunk = |(f, rows): &(usize, &[usize])| -> Result<(usize, Mat<f64>)> {
+        let sub: Vec<Vec<f64>> = cols
+            .iter()
+            .map(|c| rows.iter().map(|&r| c[r]).collect())
+            .collect();
+        let refs: Vec<&[f64]> = sub.iter().map(Vec::as_slice).collect();
+        let (m, x) = list.design_row_major(&refs)?;
+        let mut a = Vec::with_capacity(m * q);
+        for (k, &r) in rows.iter().enumerate() {
+            a.extend_from_slice(&x[k * p..(k + 1) * p]);
+            a.extend(targets.iter().map(|y| y[r]));
         }
-        Ok(gr)
+        let am = MatRef::from_row_major_slice(&a, m, q);
+        let mut g = Mat::<f64>::zeros(q, q);
+        matmul(
+            g.as_mut(),
+            Accum::Replace,
+            am.transpose(),
+            am,
+            1.0,
+            Par::Seq,
+        );
+        Ok((*f, g))
     };
-    let nchunks = n.div_ceil(CHUNK);
     #[cfg(feature = "rayon")]
-    let parts: Vec<Result<Grams>> = {
+    let parts: Vec<Result<(usize, Mat<f64>)>> = {
         use rayon::prelude::*;
-        (0..nchunks).into_par_iter().map(chunk).collect()
+        jobs.par_iter().map(chunk).collect()
     };
     #[cfg(not(feature = "rayon"))]
-    let parts: Vec<Result<Grams>> = (0..nchunks).map(chunk).collect();
-    let mut total = Grams::zero(p, folds, targets.len());
+    let parts: Vec<Result<(usize, Mat<f64>)>> = jobs.iter().map(chunk).collect();
+    let mut aug: Vec<Mat<f64>> = (0..folds).map(|_| Mat::zeros(q, q)).collect();
     for part in parts {
-        total.add(&part?);
+        let (f, g) = part?;
+        aug[f] += g;
     }
-    // Mirror the upper triangles.
-    for g in &mut total.g {
+    let mut total = Grams::zero(p, folds, nt);
+    for (f, m) in aug.iter().enumerate() {
         for i in 0..p {
-            for j in 0..i {
-                g[i * p + j] = g[j * p + i];
+            for j in 0..p {
+                // Symmetric by construction up to rounding: take the upper triangle.
+                let (a, b) = if i <= j { (i, j) } else { (j, i) };
+                total.g[f][i * p + j] = m[(a, b)];
             }
+            for t in 0..nt {
+                total.b[f][t][i] = m[(i, p + t)];
+            }
+        }
+        for t in 0..nt {
+            total.yy[f][t] = m[(p + t, p + t)];
         }
     }
     Ok(total)
@@ -587,11 +597,7 @@ fn scaled(g: &[f64], b: &[f64], norms: &[f64]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Searches one library for several targets: per target, the selected column indices.
-fn search_library(
-    gr: &Grams,
-    folds: usize,
-    max_terms: usize,
-) -> Vec<(Vec<usize>, Vec<f64>)> {
+fn search_library(gr: &Grams, folds: usize, max_terms: usize) -> Vec<(Vec<usize>, Vec<f64>)> {
     let p = gr.p;
     let targets = gr.yy[0].len();
     let (g_all, _, _) = gr.total(0);
@@ -703,7 +709,13 @@ pub fn search_all(
         (&["c_lift_a", "c_drag_a", "c_pitch_a"], aero),
         (&["c_side", "c_roll", "c_yaw"], aero),
         (
-            &["c_thrust_c", "c_thrust_n", "c_lift_e", "c_drag_e", "c_pitch_e"],
+            &[
+                "c_thrust_c",
+                "c_thrust_n",
+                "c_lift_e",
+                "c_drag_e",
+                "c_pitch_e",
+            ],
             engine,
         ),
         (&["fuel_flow"], engine),
@@ -872,7 +884,8 @@ mod tests {
             for alpha in [-2.0, 1.0, 4.0, 7.0, 10.0] {
                 for h in [25.0, 27.0, 31.0, 35.0] {
                     for phi in [0.0, 0.25, 0.5, 0.75, 1.0] {
-                        let k = 0.004 * (alpha - 4.0) + 0.01 * (phi - 0.5f64 + (phi - 0.5f64).abs());
+                        let k =
+                            0.004 * (alpha - 4.0) + 0.01 * (phi - 0.5f64 + (phi - 0.5f64).abs());
                         let row = [
                             ("mach", mach),
                             ("alpha_deg", alpha),
@@ -898,10 +911,19 @@ mod tests {
             folds: 3,
             ..Default::default()
         };
-        let s = search_all(&a, &e, VehicleData::paper(43.0), &opts, &FitOptions::default())
-            .unwrap();
+        let s = search_all(
+            &a,
+            &e,
+            VehicleData::paper(43.0),
+            &opts,
+            &FitOptions::default(),
+        )
+        .unwrap();
         let want: [(&str, &[&str]); 12] = [
-            ("c_lift_a", &["1", "(alpha_deg-4)", "(mach-6)*(alpha_deg-4)"]),
+            (
+                "c_lift_a",
+                &["1", "(alpha_deg-4)", "(mach-6)*(alpha_deg-4)"],
+            ),
             ("c_drag_a", &["1", "(alpha_deg-4)^2"]),
             ("c_side", &["beta_deg", "(mach-6)*beta_deg"]),
             ("c_roll", &["beta_deg", "(de1_deg-de2_deg)"]),
@@ -922,7 +944,13 @@ mod tests {
             w.sort();
             assert_eq!(g, w, "{name}: path {:?}", got.cv_re_path_percent);
         }
-        let re = s.fits.model.coefficients().get("c_lift_a").unwrap().re_percent;
+        let re = s
+            .fits
+            .model
+            .coefficients()
+            .get("c_lift_a")
+            .unwrap()
+            .re_percent;
         assert!(re.unwrap() < 1e-10);
     }
 
@@ -933,7 +961,9 @@ mod tests {
         let mut x = vec![0.0; rows * p];
         let mut s: u64 = 12345;
         for v in x.iter_mut() {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             *v = ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5;
         }
         let y: Vec<f64> = (0..rows)

@@ -61,7 +61,11 @@ fn value(o: &crate::model::ModelOutputs, name: &str) -> f64 {
 
 /// Validates `model` on the tables (rows in order; sums in row order, deterministic). A
 /// coefficient whose table lacks its target column or has no rows is left out.
-pub fn validate(model: &Model, aero: &Table, engine: &Table) -> BTreeMap<String, CoefficientValidation> {
+pub fn validate(
+    model: &Model,
+    aero: &Table,
+    engine: &Table,
+) -> BTreeMap<String, CoefficientValidation> {
     let inputs = |t: &Table| -> Vec<ModelInputs> {
         let zeros = vec![0.0; t.rows()];
         let cols: Vec<&[f64]> = VARIABLES

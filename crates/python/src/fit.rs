@@ -365,9 +365,7 @@ fn fit_tables<'py>(
                 None => FitSet::builtin(),
             };
             let all = py
-                .detach(|| {
-                    ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts)
-                })
+                .detach(|| ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts))
                 .map_err(fit_error)?;
             (all, Vec::new())
         }
@@ -427,8 +425,8 @@ fn search_library(
         ..Default::default()
     };
     so.check().map_err(fit_error)?;
-    let so = ahv::fitcheck::search_options_for(&engine, &so)
-        .map_err(crate::errors::pipeline_error)?;
+    let so =
+        ahv::fitcheck::search_options_for(&engine, &so).map_err(crate::errors::pipeline_error)?;
     Ok(ahv::fit::search::library(coefficient, &aero, &engine, &so))
 }
 
