@@ -27,6 +27,7 @@ fi
 VPY="$PWD/.venv/bin/python"
 "$VPY" -m pip install --quiet --upgrade pip
 "$VPY" -m pip install --quiet "maturin>=1.9,<2" pytest numpy scipy pygasflow ambiance mcap trimesh plot3d mypy cantera "dask[distributed]" openmdao meshio
+"$VPY" -m pip install --quiet xarray pandas control matplotlib  # the wheel's optional extras (issue 26)
 
 step "Python: pip install ./crates/python (PEP 517, maturin backend)"
 # The way a user installs it. pip builds the abi3 wheel through maturin in an isolated build

@@ -515,7 +515,7 @@ fn run_steps(a: &ReproduceArgs, p: &Pipeline, t_all: Instant) -> Result<()> {
     // 6. Per model: trim, corridor, linearization, simulation.
     let (v_grid, h_grid) = fidelity.corridor_axes();
     // The step scenarios: 60 s after the step at 5 s (the acceptance window).
-    let duration_s = if a.quick { 10.0 } else { 65.0 };
+    let duration_s: f64 = if a.quick { 10.0 } else { 65.0 };
     let fitted_flight = clock.step("model fitted", || {
         FlightModel::new(
             fits.model.clone(),

@@ -17,7 +17,9 @@ use ahv::dynamics::linearize::linearize as lin;
 use ahv::dynamics::lqr::{LqrController, LqrWeights};
 use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS, kinematic_values, state_values};
 use ahv::dynamics::scenario::{Command, StepCommand, TrackingController};
-use ahv::dynamics::simulate::{Gust, Sample, SimOptions, simulate as sim};
+use ahv::dynamics::simulate::{
+    Gust, InputChannel, InputEvent, InputShape, OpenLoop, Sample, SimOptions, simulate as sim,
+};
 use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
 use ahv::fit::AnyModel;
 use pyo3::prelude::*;
@@ -287,21 +289,80 @@ fn linearize(
     to_py(py, &l.report(&t))
 }
 
-/// The state a Python controller sees: the first fourteen `STATE_KEYS` (`t_s` to `yaw_deg`).
+/// The state a Python controller sees: the first fourteen `STATE_KEYS` (`t_s` to `yaw_deg`)
+/// and, from the equations at that state, `alpha_deg`, `beta_deg`, `bank_deg`, `mach`,
+/// `dynamic_pressure_pa` and `heating_w_m2` (left out where the atmosphere has no value, above
+/// 86 km or below ground).
 fn state_dict<'py>(
     py: Python<'py>,
     t: f64,
     x: &State,
-    planet_radius_m: f64,
+    veh: &Vehicle6Dof,
+    model: &AnyModel,
+    u: &Controls,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for ((k, _), v) in STATE_KEYS
         .iter()
-        .zip(kinematic_values(t, x, planet_radius_m))
+        .zip(kinematic_values(t, x, veh.environment.radius_m))
     {
         d.set_item(*k, v)?;
     }
+    if let Ok(e) = ahv::dynamics::eom::evaluate(veh, model, x, u) {
+        let deg = f64::to_degrees;
+        d.set_item("alpha_deg", deg(e.angles.alpha_rad))?;
+        d.set_item("beta_deg", deg(e.angles.beta_rad))?;
+        d.set_item("bank_deg", deg(e.angles.sigma_rad))?;
+        d.set_item("mach", e.mach)?;
+        d.set_item("dynamic_pressure_pa", e.dynamic_pressure_pa)?;
+        d.set_item("heating_w_m2", e.heating_w_m2)?;
+    }
     Ok(d)
+}
+
+/// One entry of `steps` or `doublets`: `(channel, start_s, duration_s, amplitude)` with the
+/// CLI's channels (`de`, `da`, `de1`, `de2`, `dr`, `phi`) and the amplitude in degrees (δT
+/// units for `phi`), as `ahv simulate --step de:1:0.5:0.2`.
+fn input_event(
+    (channel, start_s, duration_s, amplitude): (String, f64, f64, f64),
+    shape: InputShape,
+    what: &str,
+) -> PyResult<InputEvent> {
+    let channel = match channel.as_str() {
+        "de" => InputChannel::De,
+        "da" => InputChannel::Da,
+        "de1" => InputChannel::De1,
+        "de2" => InputChannel::De2,
+        "dr" => InputChannel::Dr,
+        "phi" => InputChannel::Phi,
+        other => {
+            return Err(InputError::new_err(format!(
+                "{what} channel {other:?}: expected de, da, de1, de2, dr or phi"
+            )));
+        }
+    };
+    for (f, v) in [
+        ("start_s", start_s),
+        ("duration_s", duration_s),
+        ("amplitude", amplitude),
+    ] {
+        if !v.is_finite() {
+            return Err(InputError::new_err(format!(
+                "{what} {f} = {v}: expected a finite number"
+            )));
+        }
+    }
+    Ok(InputEvent {
+        channel,
+        shape,
+        start_s,
+        duration_s,
+        amplitude: if channel == InputChannel::Phi {
+            amplitude
+        } else {
+            amplitude.to_radians()
+        },
+    })
 }
 
 /// Simulation from the level trim of `model` (an `ahv.Model`, a model file path or its JSON
@@ -325,7 +386,7 @@ fn state_dict<'py>(
 /// simulate --monte-carlo N --json`). `q_max_pa`, `heating_max_w_m2`: the stop limits (the
 /// paper's Eqs. 49-50 by default, as `ahv simulate --q-max-pa --heating-max-w-m2`).
 #[pyfunction]
-#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5))]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5))]
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,
@@ -342,6 +403,8 @@ fn simulate(
     step_time_s: f64,
     ramp_s: f64,
     gusts: Vec<(f64, f64, f64)>,
+    steps: Vec<(String, f64, f64, f64)>,
+    doublets: Vec<(String, f64, f64, f64)>,
     monte_carlo: Option<usize>,
     seed: u64,
     sigma_lift: f64,
@@ -351,6 +414,30 @@ fn simulate(
     q_max_pa: f64,
     heating_max_w_m2: f64,
 ) -> PyResult<Py<PyAny>> {
+    // `controller`: None or "lqr" (the built-in LQR), "none" (open loop at the trim controls)
+    // or a callable.
+    let (open_loop, controller) = match controller {
+        Some(c) if c.bind(py).is_instance_of::<PyString>() => {
+            match c.bind(py).extract::<String>()?.as_str() {
+                "none" => (true, None),
+                "lqr" => (false, None),
+                other => {
+                    return Err(InputError::new_err(format!(
+                        "controller {other:?}: expected \"lqr\" (built in, as None), \"none\" \
+                         (open loop at the trim controls) or a callable (t_s, state) -> controls"
+                    )));
+                }
+            }
+        }
+        c => (false, c),
+    };
+    let mut inputs = Vec::new();
+    for e in steps {
+        inputs.push(input_event(e, InputShape::Step, "steps")?);
+    }
+    for e in doublets {
+        inputs.push(input_event(e, InputShape::Doublet, "doublets")?);
+    }
     let (m, veh) = load(model, None, false)?;
     let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
     let (Some(x0), Some(u0)) = (t.state, t.controls) else {
@@ -360,10 +447,10 @@ fn simulate(
         )));
     };
     let tracking = if altitude_step_m.is_some() || speed_step_m_s.is_some() {
-        if controller.is_some() {
+        if controller.is_some() || open_loop {
             return Err(InputError::new_err(
                 "altitude_step_m / speed_step_m_s: a commanded step is tracked by the built-in \
-                 LQR (controller=None)",
+                 LQR (controller=None or \"lqr\")",
             ));
         }
         let cmd = StepCommand {
@@ -385,6 +472,7 @@ fn simulate(
         duration_s,
         dt_s,
         log_rate_hz: rate_hz,
+        inputs,
         gusts: gusts
             .iter()
             .map(|&(start_s, duration_s, amplitude_m_s)| Gust {
@@ -424,6 +512,7 @@ fn simulate(
                 return sim(&veh, &m, &x0, &mut c.clone(), &opts, &mut sink);
             }
             match &controller {
+                None if open_loop => sim(&veh, &m, &x0, &mut OpenLoop(u0), &opts, &mut sink),
                 None => {
                     let l = lin(&veh, &m, &x0, &u0)?;
                     let mut c = LqrController::design(&l, &x0, &u0, &LqrWeights::default())?;
@@ -433,7 +522,7 @@ fn simulate(
                     let mut f = |ts: f64, x: &State| -> Controls {
                         Python::attach(|py| {
                             let call = || -> PyResult<Controls> {
-                                let out = cb.call1(py, (ts, state_dict(py, ts, x, veh.environment.radius_m)?))?;
+                                let out = cb.call1(py, (ts, state_dict(py, ts, x, &veh, &m, &u0)?))?;
                                 let d = out
                                     .bind(py)
                                     .cast::<PyDict>()
@@ -497,9 +586,9 @@ fn simulate(
         ahv::io::atomic_write(p, &bytes)
             .map_err(|e| AhvError::new_err(format!("writing {}: {e}", p.display())))?;
     }
-    let summary = ahv::dynamics::simulate::SimulationSummary {
-        tracking: tracking.as_ref().map(|c| c.report(&veh, &res)),
-        ..res.summary(&t)
+    let summary = match &tracking {
+        Some(c) => res.summary(&t).with_tracking(c.report(&veh, &res)),
+        None => res.summary(&t),
     };
     let out = report_to_py(py, &summary)?;
     // One dict per sample, keys in `STATE_KEYS` order (the MCAP `/ahv/state` fields).
@@ -521,6 +610,7 @@ fn simulate(
                 step_time_s,
                 ramp_s,
             }),
+            None if open_loop => Control::None,
             None if controller.is_none() => Control::Lqr,
             None => {
                 return Err(InputError::new_err(

@@ -172,6 +172,48 @@ fn _study_sensitivities(
     serde_json::to_string(&r).map_err(|e| InputError::new_err(e.to_string()))
 }
 
+/// The compass search of the study's `[optimize]` section (as `ahv study optimize`, the GIL
+/// released, on a pool of `threads`, `None`: every core): `(optimize.json text, optimize.md
+/// text)`, the same bytes as the CLI's files. `InputError` without an `[optimize]` section.
+#[pyfunction]
+#[pyo3(signature = (plan_json, threads=None))]
+fn _study_optimize(
+    py: Python<'_>,
+    plan_json: &str,
+    threads: Option<i64>,
+) -> PyResult<(String, String)> {
+    let s = plan(plan_json)?;
+    let pool = threads.map(pool).transpose()?;
+    let r = py
+        .detach(|| match pool {
+            Some(p) => p.install(|| s.optimize(&|_| {})),
+            None => s.optimize(&|_| {}),
+        })
+        .ok_or_else(|| {
+            InputError::new_err("study: no [optimize] section (objective, constraints)")
+        })?;
+    let json = serde_json::to_string_pretty(&r).map_err(|e| InputError::new_err(e.to_string()))?;
+    Ok((json + "\n", s.optimize_report(&r)))
+}
+
+/// The non-dominated points of `points` (x, y) under `senses` ("maximize"/"minimize" each):
+/// their indices in increasing x, as the study's `pareto_*.svg` (the library's `pareto_front`).
+#[pyfunction]
+fn _pareto_front(points: Vec<(f64, f64)>, senses: (String, String)) -> PyResult<Vec<usize>> {
+    use ahv::study::optimize::Sense;
+    let sense = |s: &str| match s {
+        "maximize" => Ok(Sense::Maximize),
+        "minimize" => Ok(Sense::Minimize),
+        other => Err(InputError::new_err(format!(
+            "sense {other:?}: expected \"maximize\" or \"minimize\""
+        ))),
+    };
+    Ok(ahv::study::plots::pareto_front(
+        &points,
+        (sense(&senses.0)?, sense(&senses.1)?),
+    ))
+}
+
 /// Adds the functions to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_study_plan, m)?)?;
@@ -182,5 +224,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_study_base_values, m)?)?;
     m.add_function(wrap_pyfunction!(_study_evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(_study_sensitivities, m)?)?;
+    m.add_function(wrap_pyfunction!(_study_optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(_pareto_front, m)?)?;
     Ok(())
 }

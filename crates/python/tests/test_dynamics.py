@@ -216,7 +216,10 @@ def test_controller_sees_the_first_state_keys_and_must_return_finite_controls(mo
     with pytest.raises(ahv.InputError, match="de1_deg"):
         ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.1, controller=nan_elevon)
     run = ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.0)
-    assert seen[0] == list(run["history"][0])[:14] and seen[0][-1] == "yaw_deg"
+    # The first fourteen keys of a sample (t_s to yaw_deg), then what the equations give at the
+    # state (issue 26: a controller sees alpha, beta and Mach).
+    assert seen[0][:14] == list(run["history"][0])[:14] and seen[0][13] == "yaw_deg"
+    assert seen[0][14:] == ["alpha_deg", "beta_deg", "bank_deg", "mach", "dynamic_pressure_pa", "heating_w_m2"]
     with pytest.raises(ahv.InputError, match="dict"):
         ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=0.1, controller=lambda t, x: 1.0)
 

@@ -10,6 +10,8 @@ from ahv._ahv import AhvError, ConfigError, InputError, __version__
 from ahv._ahv import Model, constrained_lstsq, design_matrix, fit, fit_terms, fit_with_report, lstsq
 from ahv._ahv import atmosphere, corridor, linearize, simulate, trim
 from ahv import study  # noqa: E402  (design studies, pure Python on the extension)
+from ahv import labelled, lti  # noqa: E402  (numpy/xarray/pandas forms of the results)
+from ahv._wrappers import aero_sweep, engine_sweep, linearize, simulate  # noqa: E402,F811
 
 __all__ = [
     "AhvError",
@@ -63,4 +65,7 @@ __all__ = [
     "engine_sweep",
     # --- design studies ---
     "study",
+    # --- labelled results, state space, figures (ahv.plot: import it, needs matplotlib) ---
+    "labelled",
+    "lti",
 ]

@@ -227,7 +227,7 @@ def simulate(
     speed_m_s: float,
     altitude_km: float,
     duration_s: float,
-    controller: Callable[[float, dict[str, float]], dict[str, float]] | None = None,
+    controller: Callable[[float, dict[str, float]], dict[str, float]] | str | None = None,
     mcap_path: str | PathLike[str] | None = None,
     dt_s: float = 0.001,
     rate_hz: float = 50.0,
@@ -236,6 +236,8 @@ def simulate(
     step_time_s: float = 5.0,
     ramp_s: float = 20.0,
     gusts: Sequence[tuple[float, float, float]] = ...,
+    steps: Sequence[tuple[str, float, float, float]] = ...,
+    doublets: Sequence[tuple[str, float, float, float]] = ...,
     monte_carlo: int | None = None,
     seed: int = 1,
     sigma_lift: float = 0.05,
@@ -248,7 +250,10 @@ def simulate(
     """The keys of `ahv simulate --json` (status, t_end_s, steps, samples (a count), ..., trim,
     tracking) without the CLI's `out`, plus `history`: one dict per logged sample (the MCAP
     `/ahv/state` fields), and with a commanded step `commands`: one dict per logged sample (the
-    MCAP `/ahv/command` fields)."""
+    MCAP `/ahv/command` fields). `controller`: None or "lqr" (built in), "none" (open loop at
+    the trim controls) or a callable that sees the state with alpha_deg, beta_deg, mach, ...;
+    `steps`/`doublets`: (channel, start_s, duration_s, amplitude_deg; phi in δT) as --step.
+    A commanded step that ends off its command has status "not_tracked" (reason in detail)."""
 
 # --- aero ---
 # `vehicle`: an ahv.Vehicle, a configuration TOML text (a str with a newline or "=", or starting
@@ -350,6 +355,8 @@ __all__ += [
     "_study_base_values",
     "_study_evaluate",
     "_study_sensitivities",
+    "_study_optimize",
+    "_pareto_front",
 ]
 
 def _study_plan(path: str | PathLike[str]) -> tuple[str, int]:
@@ -368,3 +375,7 @@ def _study_sensitivities(
     plan_json: str, values: Sequence[float], metrics: Sequence[str], fractions: Sequence[float]
 ) -> str:
     """Central-difference sensitivities (JSON, as `ahv study sensitivity`)."""
+def _study_optimize(plan_json: str, threads: int | None = None) -> tuple[str, str]:
+    """The compass search of the study's [optimize] section: optimize.json and optimize.md text."""
+def _pareto_front(points: Sequence[tuple[float, float]], senses: tuple[str, str]) -> list[int]:
+    """Indices of the non-dominated points under ("maximize"|"minimize", ...), in increasing x."""

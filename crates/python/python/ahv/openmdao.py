@@ -9,9 +9,17 @@ pipeline call (``ahv._ahv._study_evaluate``). Partials come from the study's cen
 differences (``ahv study sensitivity``) with the step ``step`` (a fraction of each parameter's
 range); they are declared dense.
 
-A design the physics cannot fly at the requested point (no trim, a failed design, a metric
-without a value) raises ``openmdao.api.AnalysisError``, which OpenMDAO's drivers treat as a
-failed evaluation: outputs are never NaN.
+Statuses. A design whose trim ends at a limit (``limit_throttle``, ``limit_alpha``,
+``limit_elevator``) is a design that ran: its trim root (``alpha_deg_k``, ``de_deg_k``,
+``phi_k``), geometry, L/D, derivatives and corridor metrics are output as usual, and only the
+engine metrics at that cruise point (``isp_s_k``, ``fuel_flow_kg_s_k``) have no value, as in
+``designs.csv``. ``compute`` raises ``openmdao.api.AnalysisError`` (which OpenMDAO's drivers
+treat as a failed evaluation and step back from) only when one of the component's own
+``metrics`` has no value at the design, or the design failed; the message names the metric and
+every status word of the design (``trim_status_1 = limit_throttle``, ...). That is the decision
+for a status here: OpenMDAO outputs are numbers, so a metric without a value cannot be output,
+and NaN is never one; choose metrics that exist across the design space (the trim root rather
+than the engine's Isp) or constrain the trim through them to keep a driver away from the limits.
 
 Needs the ``openmdao`` package (``pip install openmdao``).
 """
@@ -88,7 +96,8 @@ class DesignComponent(om.ExplicitComponent):  # type: ignore[misc]
         for m in self._metrics:
             v = r["numbers"][m]
             if v is None:
-                raise om.AnalysisError(f"design {values}: {m} has no value ({r['words']})")
+                words = ", ".join(f"{k} = {w}" for k, w in r["words"].items())
+                raise om.AnalysisError(f"design {values}: {m} has no value ({words})")
             outputs[m] = v
 
     def compute_partials(self, inputs: Any, partials: Any) -> None:

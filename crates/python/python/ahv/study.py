@@ -1,4 +1,6 @@
-"""Design studies from Python: ``ahv.study.run(path, out=dir, client=None)``.
+"""Design studies from Python: ``ahv.study.run(path, out=dir, client=None)``,
+``ahv.study.sensitivity(path)``, ``ahv.study.optimize(path)`` and ``ahv.study.table(out)``
+(the table as a ``pandas.DataFrame``).
 
 The same study file, the same output folder and the same bytes as ``ahv study --study PATH
 --out DIR``: ``designs.csv`` (one row per design), ``study.json`` and ``chunks/`` (one JSON
@@ -29,7 +31,7 @@ from typing import Any, Optional
 from ahv import _ahv
 from ahv._ahv import InputError
 
-__all__ = ["run"]
+__all__ = ["run", "sensitivity", "optimize", "table", "DEFAULT_SENSITIVITY_METRICS"]
 
 
 def _run_chunk(plan_json: str, chunk: int, threads: Optional[int] = None) -> str:
@@ -147,3 +149,166 @@ def run(
         "chunks": n,
         "chunks_resumed": resumed,
     }
+
+
+#: The metrics of :func:`sensitivity` without ``metrics`` (those of ``ahv study sensitivity``).
+DEFAULT_SENSITIVITY_METRICS = (
+    "max_l_over_d",
+    "dcm_dalpha_per_deg",
+    "dcn_dbeta_per_deg",
+    "dcl_dbeta_per_deg",
+    "volume_m3",
+    "wetted_area_m2",
+)
+
+
+def _pandas() -> Any:
+    try:
+        import pandas as pd
+    except ImportError as e:
+        raise ImportError("this ahv.study function returns a DataFrame: pip install ahv[pandas]") from e
+    return pd
+
+
+def table(out: "str | os.PathLike[str]") -> Any:
+    """The table ``designs.csv`` of a study run (by :func:`run` or ``ahv study``) as a
+    ``pandas.DataFrame``: one row per design, the parameters under their configuration paths,
+    every metric column (numbers as float, an empty cell as NaN beside its status column) and
+    the status words as strings.
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The study's output folder (or the path of its ``designs.csv``).
+    """
+    pd = _pandas()
+    p = Path(out)
+    if p.is_dir():
+        p = p / "designs.csv"
+    words = {"status"}
+    header = p.read_text(encoding="utf-8").splitlines()[0].split(",")
+    words |= {h for h in header if h.startswith(("trim_status_", "engine_status_", "inside_corridor_"))}
+    return pd.read_csv(p, dtype={w: "string" for w in words if w in header}, keep_default_na=False,
+                       na_values={h: [""] for h in header if h not in words})
+
+
+def sensitivity(
+    path: "str | os.PathLike[str]",
+    *,
+    design: Optional[int] = None,
+    metrics: Optional["list[str] | tuple[str, ...]"] = None,
+    steps: "tuple[float, ...] | list[float]" = (0.1, 0.05, 0.025),
+    threads: Optional[int] = None,
+) -> Any:
+    """Central-difference sensitivities of the study's metrics to its parameters, as
+    ``ahv study sensitivity``: the same library call (``Study::sensitivities``), one pipeline
+    run per perturbed design at the study's fidelity.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The study file (TOML).
+    design : int, optional
+        The study design to differentiate at (default: the base configuration's values).
+    metrics : list of str, optional
+        Metric columns (default :data:`DEFAULT_SENSITIVITY_METRICS`).
+    steps : sequence of float
+        Step fractions of each parameter's range, largest first, each in (0, 0.5].
+    threads : int, optional
+        Threads of the pool (default: every core); the numbers do not depend on it.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (parameter, metric, step): ``parameter``, ``metric``, ``fraction``,
+        ``step`` (the step in the parameter's unit), ``derivative`` at that step (NaN where a
+        perturbed design has no value), ``finest_derivative`` and ``relative_change`` (the
+        convergence figure between the two finest steps).
+    """
+    import json
+
+    pd = _pandas()
+    plan, _ = _ahv._study_plan(os.fspath(path))
+    parsed = json.loads(plan)
+    if design is None:
+        values = _ahv._study_base_values(plan)
+    else:
+        designs = parsed["designs"]
+        if not (isinstance(design, int) and 0 <= design < len(designs)):
+            raise InputError(f"design {design!r}: the study has designs 0 to {len(designs) - 1}")
+        values = designs[design]
+    metrics = list(metrics) if metrics is not None else list(DEFAULT_SENSITIVITY_METRICS)
+    if threads is not None:
+        raise_if_bad_threads(threads)
+    fractions = [float(f) for f in steps]
+    sens = json.loads(_ahv._study_sensitivities(plan, values, metrics, fractions))
+    rows = []
+    for s in sens:
+        for f, st in zip(fractions, s["steps"]):
+            rows.append({
+                "parameter": s["parameter"], "metric": s["metric"], "fraction": f,
+                "step": st.get("step"), "derivative": st.get("derivative"),
+                "finest_derivative": s["derivative"], "relative_change": s["relative_change"],
+            })
+    df = pd.DataFrame(rows)
+    for c in ["fraction", "step", "derivative", "finest_derivative", "relative_change"]:
+        df[c] = pd.to_numeric(df[c])
+    return df
+
+
+def raise_if_bad_threads(threads: Any) -> None:
+    """``InputError`` unless ``threads`` is an integer 1 to 1024."""
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024:
+        raise InputError(f"threads: {threads!r} (allowed: an integer 1 to 1024, or None)")
+
+
+def optimize(
+    path: "str | os.PathLike[str]",
+    *,
+    out: "Optional[str | os.PathLike[str]]" = None,
+    threads: Optional[int] = None,
+) -> dict[str, Any]:
+    """The compass search of the study's ``[optimize]`` section, as ``ahv study optimize``
+    (the same library call, ``Study::optimize``).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The study file (TOML) with an ``[optimize]`` section (objective, sense, constraints).
+    out : str or os.PathLike, optional
+        A folder to write ``optimize.json`` and ``optimize.md`` into (atomically; the CLI's bytes).
+    threads : int, optional
+        Threads of the pool (default: every core); the result does not depend on it.
+
+    Returns
+    -------
+    dict
+        The keys of ``optimize.json`` (``spec``, ``base``, ``optimum``, ``improved``,
+        ``base_feasible``, ``stop``, ``history``), plus ``history_frame``: the search history
+        as a ``pandas.DataFrame`` (``poll``, one column per parameter path, ``objective``,
+        ``feasible``) when pandas is installed.
+    """
+    import json
+
+    if threads is not None:
+        raise_if_bad_threads(threads)
+    plan, _ = _ahv._study_plan(os.fspath(path))
+    text, report = _ahv._study_optimize(plan, threads)
+    if out is not None:
+        d = Path(out)
+        if d.exists() and not d.is_dir():
+            raise InputError(f"out {d}: exists and is not a folder")
+        d.mkdir(parents=True, exist_ok=True)
+        _write(d / "optimize.json", text)
+        _write(d / "optimize.md", report)
+    r: dict[str, Any] = json.loads(text)
+    paths = [p["path"] for p in json.loads(plan)["parameters"]]
+    try:
+        import pandas as pd
+    except ImportError:
+        return r
+    r["history_frame"] = pd.DataFrame(
+        [{"poll": h["poll"], **dict(zip(paths, h["parameters"])), "objective": h["objective"],
+          "feasible": h["feasible"]} for h in r["history"]]
+    )
+    return r
