@@ -104,7 +104,7 @@ pub fn level_acceleration_range<M: ForceModel + ?Sized>(
                 }
             }
             let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-            if !(det.abs() > 1e-300) {
+            if det.is_nan() || det.abs() <= 1e-300 {
                 return None;
             }
             let dz0 = (r[0] * j[1][1] - r[1] * j[0][1]) / det;
@@ -380,13 +380,13 @@ impl TrackingController {
         let tol_v = (0.05 * self.command.speed_step_m_s.abs()).max(SPEED_TOLERANCE_FLOOR_M_S);
         let (dh, dv) = (h - command.altitude_cmd_m, v - command.speed_cmd_m_s);
         let mut off = Vec::new();
-        if !(dh.abs() <= tol_h) {
+        if dh.is_nan() || dh.abs() > tol_h {
             off.push(format!(
                 "H is {dh:+.1} m from the command {:.1} m (tolerance {tol_h} m)",
                 command.altitude_cmd_m
             ));
         }
-        if !(dv.abs() <= tol_v) {
+        if dv.is_nan() || dv.abs() > tol_v {
             off.push(format!(
                 "V is {dv:+.2} m/s from the command {:.2} m/s (tolerance {tol_v} m/s)",
                 command.speed_cmd_m_s

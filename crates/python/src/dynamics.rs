@@ -483,7 +483,6 @@ fn simulate(
             .collect(),
         q_max_pa,
         heating_max_w_m2,
-        ..SimOptions::default()
     };
     let py_err: Mutex<Option<PyErr>> = Mutex::new(None);
     let mut rows: Vec<[f64; 30]> = Vec::new();
