@@ -880,20 +880,19 @@ fn init_xml(i: &JsbsimInit, planet_radius_m: f64) -> String {
 fn script_xml(name: &str, u: &Controls) -> String {
     let mut sets = String::new();
     for ((p, _, _), c) in CONTROL_PROPERTIES.iter().zip(command_values(u)) {
-        let _ = writeln!(sets, "      <set name=\"{p}\" value=\"{}\"/>", f(c));
+        let _ = writeln!(sets, "    <property value=\"{}\">{p}</property>", f(c));
     }
     format!(
         r#"<?xml version="1.0"?>
 <!-- Written by `ahv export jsbsim`: {name} from ahv's trim, the trim controls held, 10 s.
      Run from the root folder with the JSBSim program: JSBSim, option root = ., option
-     script = scripts/{name}.xml (two dashes may not appear in an XML comment). -->
+     script = scripts/{name}.xml (two dashes may not appear in an XML comment). The controls are
+     set when the script loads, before the initial condition is run, so that the first step
+     already flies them. -->
 <runscript name="{name} from ahv trim">
   <use aircraft="{name}" initialize="trim"/>
   <run start="0.0" end="10.0" dt="0.001">
-    <event name="trim controls">
-      <condition>simulation/sim-time-sec ge 0.0</condition>
-{sets}    </event>
-  </run>
+{sets}  </run>
 </runscript>
 "#
     )
