@@ -16,7 +16,9 @@
 //!   degree ≤ `degree`; `(sqrt(mach*cos(beta_deg))-√M₀)` and its product with `(phi-φ₀)`; and hinges
 //!   `(phi-k+abs(phi-k))` = 2 max(0, δT − k) at knots k (the interior δT levels of the data,
 //!   at most seven, evenly picked), each times the products of the other three variables of
-//!   degree ≤ `degree − 1`, for the kinks of the combustor's mode switch in δT.
+//!   degree ≤ `degree − 1`, for the kinks of the combustor's mode switch in δT; and sloped
+//!   hinges at knots k + s (M − M₀), s in [`SLOPES`], each times 1 and the three centred
+//!   variables, because the switches move with Mach.
 //! - Fuel flow (Eq. 13): the engine library, every term times `mass_flow_scale` when the
 //!   caller gives it: an expression ∝ ρ∞(H) V∞ (the facade builds one from US76, as
 //!   `mach*exp(poly(altitude_km))`), because ṁ_f = δT f_st ṁ_air and ṁ_air ∝ ρ∞ V∞ A_c(Ma, α):
@@ -279,6 +281,9 @@ pub fn knots(engine: &Table) -> Vec<f64> {
         })
 }
 
+/// Slopes dδT/dM of the sloped hinges of the engine library.
+pub const SLOPES: [f64; 2] = [0.15, 0.3];
+
 /// The engine library (Eqs. 8–12; the fuel-flow library is it times the mass-flow scale).
 pub fn engine_library(engine: &Table, degree: u32) -> Vec<String> {
     let m_mid = {
@@ -303,10 +308,24 @@ pub fn engine_library(engine: &Table, degree: u32) -> Vec<String> {
     out.push(times(&root, &f[3]));
     out.push(root);
     let others = &f[..3];
-    for k in knots(engine) {
+    let ks = knots(engine);
+    for &k in &ks {
         let h = format!("(phi-{0}+abs(phi-{0}))", num(k));
         for e in exponents(3, degree.saturating_sub(1)) {
             out.push(times(&h, &monomial(others, &e)));
+        }
+    }
+    // Sloped hinges: the combustor's mode switches move to higher δT with Mach (thermal choking
+    // near δT 0.25-0.55 rising ≈ 0.15 per Mach, the ram switch near 0.6-1 rising ≈ 0.3 per
+    // Mach on the default engine), so knots k + s (M − M₀), each times 1 and the three
+    // centred variables.
+    for slope in SLOPES {
+        for &k in &ks {
+            let arg = format!("phi-{}*{}-{}", num(slope), f[0], num(k));
+            let h = format!("({arg}+abs({arg}))");
+            for e in exponents(3, 1.min(degree.saturating_sub(1))) {
+                out.push(times(&h, &monomial(others, &e)));
+            }
         }
     }
     out
