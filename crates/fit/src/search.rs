@@ -520,7 +520,7 @@ pub fn omp_gram(g: &[f64], b: &[f64], k: usize) -> Vec<OmpStep> {
             }
         }
         let Some((j, corr)) = best else { break };
-        if !(corr > 0.0) {
+        if corr.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             break;
         }
         // New Cholesky row: L w = G[S, j], d = sqrt(G_jj − ‖w‖²).
@@ -534,7 +534,7 @@ pub fn omp_gram(g: &[f64], b: &[f64], k: usize) -> Vec<OmpStep> {
             w[i] = s / l[i][i];
         }
         let d2 = g[j * p + j] - w.iter().map(|x| x * x).sum::<f64>();
-        if !(d2 > 1e-10 * g[j * p + j]) {
+        if d2.partial_cmp(&(1e-10 * g[j * p + j])) != Some(std::cmp::Ordering::Greater) {
             excluded[j] = true;
             continue;
         }
@@ -575,7 +575,7 @@ pub fn omp_gram(g: &[f64], b: &[f64], k: usize) -> Vec<OmpStep> {
 /// # Errors
 /// [`Error::Invalid`] when the sizes disagree.
 pub fn omp(x: &[f64], rows: usize, y: &[f64], k: usize) -> Result<Vec<OmpStep>> {
-    if rows == 0 || x.len() % rows != 0 || y.len() != rows {
+    if rows == 0 || !x.len().is_multiple_of(rows) || y.len() != rows {
         return Err(Error::invalid(
             "omp: matrix",
             format!("{} values, {} rows, {} targets", x.len(), rows, y.len()),
