@@ -344,7 +344,7 @@ pub fn control_markdown(
                 f(p.de_deg, 3),
                 f(p.phi, 4),
                 f(p.short_period, 3),
-                f(d(p.alpha_deg, r.alpha_deg).map(|x| x), 3),
+                f(d(p.alpha_deg, r.alpha_deg), 3),
                 f(d(p.de_deg, r.de_deg), 3),
                 f(d(p.phi, r.phi), 4),
                 pct(p.short_period, r.short_period),
