@@ -259,25 +259,6 @@ fn point(a: PointArgs) -> Result<()> {
 /// are the same grid).
 const PAPER_AXES: [&str; 5] = ["5:7:0.25", "-2:10:1", "-6:6:2", "20:36:2", "0:1:0.1"];
 
-#[cfg(test)]
-mod preset_tests {
-    #[test]
-    fn paper_preset_is_the_pipelines_paper_grid() {
-        let g = ahv::pipeline::EngineGrid::paper();
-        for ((name, text), want) in ahv::pipeline::ENGINE_AXES
-            .iter()
-            .zip(super::PAPER_AXES)
-            .zip(g.axes())
-        {
-            let got = crate::util::parse_range(name, text).unwrap();
-            assert_eq!(got.len(), want.len(), "{name}");
-            for (a, b) in got.iter().zip(want) {
-                assert!((a - b).abs() < 1e-12, "{name}: {a} vs {b}");
-            }
-        }
-    }
-}
-
 fn sweep(a: SweepArgs) -> Result<()> {
     let paper = crate::util::paper_preset(a.preset.as_deref())?;
     let axis = |name: &str, given: &Option<String>, preset: &str, default: Option<&str>| {
@@ -383,5 +364,24 @@ pub(crate) fn run(cmd: EngineCommand) -> Result<()> {
         EngineCommand::Point(a) => point(a),
         EngineCommand::Sweep(a) => sweep(a),
         EngineCommand::Plot(a) => plot(a),
+    }
+}
+
+#[cfg(test)]
+mod preset_tests {
+    #[test]
+    fn paper_preset_is_the_pipelines_paper_grid() {
+        let g = ahv::pipeline::EngineGrid::paper();
+        for ((name, text), want) in ahv::pipeline::ENGINE_AXES
+            .iter()
+            .zip(super::PAPER_AXES)
+            .zip(g.axes())
+        {
+            let got = crate::util::parse_range(name, text).unwrap();
+            assert_eq!(got.len(), want.len(), "{name}");
+            for (a, b) in got.iter().zip(want) {
+                assert!((a - b).abs() < 1e-12, "{name}: {a} vs {b}");
+            }
+        }
     }
 }
