@@ -242,11 +242,11 @@ pub struct FitReport {
     /// Off-grid validation per coefficient name (RE, largest error and where), when the front
     /// end computed a validation set ([`crate::validate`]); absent otherwise.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
-    pub validation: BTreeMap<String, crate::validate::CoefficientValidation>,
+    pub validation: BTreeMap<String, crate::records::CoefficientValidation>,
     /// With a structure search (`ahv fit --search`): per coefficient the library size, the
     /// selected terms and the cross-validated RE path ([`crate::search`]); absent otherwise.
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub search: Vec<crate::search::CoefficientSearch>,
+    pub search: Vec<crate::records::CoefficientSearch>,
 }
 
 impl FitAll {

@@ -62,6 +62,7 @@ pub mod model2;
 pub mod paper;
 mod program;
 pub mod rates;
+pub mod records;
 pub mod search;
 pub mod table;
 pub mod terms;

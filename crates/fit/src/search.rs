@@ -55,6 +55,7 @@ use crate::error::{Error, Result};
 use crate::fitset::{FitAll, FitSet, FitSpec, Table, TableKind, fit_all};
 use crate::lstsq::FitOptions;
 use crate::model::{COEFFICIENTS, VARIABLES, VehicleData};
+pub use crate::records::CoefficientSearch;
 use crate::terms::TermList;
 
 /// Rows per accumulation chunk (fixed: the reduction order does not depend on threads).
@@ -102,19 +103,6 @@ impl SearchOptions {
         }
         Ok(())
     }
-}
-
-/// The search of one coefficient.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct CoefficientSearch {
-    /// Coefficient name ([`COEFFICIENTS`]).
-    pub name: String,
-    /// Candidates in the library.
-    pub library: usize,
-    /// The selected terms, in selection order.
-    pub terms: Vec<String>,
-    /// Cross-validated RE in percent after 1, 2, ... terms (the OMP path on the folds).
-    pub cv_re_path_percent: Vec<f64>,
 }
 
 /// The result of [`search_all`]: the twelve searches and the fits of the selected terms.

@@ -9,20 +9,8 @@
 
 use crate::fitset::Table;
 use crate::model::{COEFFICIENTS, Model, ModelInputs, VARIABLES};
+pub use crate::records::CoefficientValidation;
 use std::collections::BTreeMap;
-
-/// The validation statistics of one coefficient.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct CoefficientValidation {
-    /// Validation points.
-    pub points: usize,
-    /// RE of Eq. 1 in percent on the validation points (`None` for an all-zero target).
-    pub re_percent: Option<f64>,
-    /// The largest absolute error.
-    pub max_abs_error: f64,
-    /// Where it occurs (variable name → value, the model's units).
-    pub at: BTreeMap<String, f64>,
-}
 
 /// The target column of each coefficient and whether it reads the engine table.
 pub fn target_of(name: &str) -> (&'static str, bool) {
