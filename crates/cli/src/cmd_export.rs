@@ -77,7 +77,11 @@ pub(crate) struct JsbsimArgs {
     #[arg(long, default_value = DEFAULT_NAME)]
     name: String,
     /// Trim speed [m/s] of the initial state (with --altitude-km).
-    #[arg(long = "speed-m-s", requires = "altitude_km")]
+    #[arg(
+        long = "speed-m-s",
+        requires = "altitude_km",
+        allow_hyphen_values = true
+    )]
     speed_m_s: Option<f64>,
     /// Trim altitude [km] of the initial state (with --speed-m-s).
     #[arg(

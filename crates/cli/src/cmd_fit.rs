@@ -375,8 +375,18 @@ fn control_section(
     cols: &[(&str, &FitAll)],
     written: &FitAll,
 ) -> Result<String> {
+    let head = "\n## Control effect of the fit error (Table 6 points)\n\n";
+    // The reference is the table model of the same CSVs; CSVs that are not a full grid (a
+    // filtered or hand-made table) make none, and the fit itself stands without this section.
     let table =
-        crate::cmd_model::table_model_of(aero, Some(engine), written.model.vehicle.clone())?;
+        match crate::cmd_model::table_model_of(aero, Some(engine), written.model.vehicle.clone()) {
+            Ok(t) => t,
+            Err(e) => {
+                return Ok(format!(
+                    "{head}Not computed: the CSVs make no table model to compare with ({e:#}).\n"
+                ));
+            }
+        };
     let eng = p.engine().map_err(pipeline_error)?.clone();
     let (v, h) = ahv::study::Fidelity::Standard.corridor_axes();
     let summary = |m: AnyModel| -> Result<ControlSummary> {
@@ -391,7 +401,7 @@ fn control_section(
         .collect::<Result<_>>()?;
     let refs: Vec<(&str, &ControlSummary)> = models.iter().map(|(l, m)| (*l, m)).collect();
     Ok(format!(
-        "\n## Control effect of the fit error (Table 6 points)\n\nLevel trim (`ahv trim`), the \
+        "{head}Level trim (`ahv trim`), the \
          short-period pole (`ahv linearize`) and the corridor area (cells inside x dV x dH on \
          the 50 m/s x 0.5 km grid of 1400-2200 m/s, 18-36 km) of each fitted model against \
          the table model of the same CSVs (`ahv model table`: no fit error). Targets: \

@@ -50,13 +50,14 @@ fn quick_reproduce_report_structure() {
     for key in crate::common::MODEL_KEYS {
         assert!(report.contains(&format!("| {key} |")), "RE table row {key}");
     }
-    // Trim tables for the three models (fitted, table, paper), and their rows side by side.
+    // Trim tables for the four models (fitted, searched, table, paper), their rows side by
+    // side, and the control effect of the two fits' error against the table model.
     assert_eq!(
         report.matches("| P1 |").count(),
-        6,
-        "trim tables for the three models and the side-by-side table"
+        11,
+        "trim tables for the four models, the side-by-side table and the control-effect table"
     );
-    assert_eq!(report.matches("| P3 |").count(), 6);
+    assert_eq!(report.matches("| P3 |").count(), 11);
     // The step scenarios of each model, linked, no flat line: the altitude step moves H.
     assert!(report.contains("### Fit against table against the paper"));
     assert!(report.contains("flight_fitted_altitude_step.mcap"));
