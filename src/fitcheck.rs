@@ -11,7 +11,7 @@
 //! - [`validation_set`]: seeded (ChaCha8) uniform random points inside the grids' boxes, each
 //!   computed as a one-point database (the same functions as the sweeps), so the validation RE
 //!   measures the model between the grid nodes where a simulation flies.
-//! - [`control_effect`]: per Table 6 point, trim (α, δe, δT), the short-period pole and the
+//! - [`control_summary`]: per Table 6 point, trim (α, δe, δT), the short-period pole and the
 //!   corridor area of a model next to the reference (the table model).
 
 use crate::pipeline::{
