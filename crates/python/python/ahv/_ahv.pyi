@@ -105,7 +105,7 @@ class Vehicle:
     def summary_json(self, de1_deg: float = 0.0, de2_deg: float = 0.0, dr_deg: float = 0.0) -> str: ...
 
 # --- fit ---
-__all__ += ["Model", "fit", "fit_with_report", "lstsq", "design_matrix", "fit_terms", "constrained_lstsq"]
+__all__ += ["Model", "fit", "fit_with_report", "lstsq", "design_matrix", "fit_terms", "constrained_lstsq", "search_library", "omp"]
 
 @final
 class Model:
