@@ -20,14 +20,22 @@
 //! [`montecarlo`] flies seeded dispersed copies of a model with the nominal controller.
 //! [`export`] writes a model file as a JSBSim aircraft or as C99 (issue 24).
 //! [`io`] holds the one atomic file write that the front ends (CLI, Python wheel) share.
+//! [`reproduce`] is `ahv reproduce` (the whole paper into a folder and `report.md`) as a call;
+//! [`outputs`] writes the files the subcommands and [`reproduce`] share (figures drawn by
+//! [`plot`]), [`progress`] is the progress hook of long work and [`error`] marks bad input.
 
 pub mod config;
+pub mod error;
 pub mod export;
 pub mod fitcheck;
 pub mod io;
 pub mod montecarlo;
 pub mod operability;
+pub mod outputs;
 pub mod pipeline;
+pub mod plot;
+pub mod progress;
+pub mod reproduce;
 pub mod study;
 
 pub use ahv_aero as aero;

@@ -42,7 +42,6 @@ const KNOWN: &[(&str, &[&str])] = &[
         ],
     ),
     ("crates/dynamics/src", &["scenario", "simulate"]),
-    ("crates/cli/src", &["cmd_reproduce", "cmd_reproduce_aero"]),
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {

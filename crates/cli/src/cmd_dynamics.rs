@@ -1,24 +1,22 @@
 //! `ahv trim | corridor | linearize | simulate` (issue 6): the 6-DOF model of a model file.
 
 use crate::cmd_model::fit_error;
-use crate::plot::{Panel, Series, panels_svg};
 use crate::util::{
     atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, thread_pool,
 };
 use ahv::dynamics::corridor::{
-    CorridorCell, CorridorOptions, CorridorSummary, EngineOperability, boundaries,
-    corridor_point_with,
+    CorridorOptions, CorridorSummary, EngineOperability, corridor_point_with,
 };
 use ahv::dynamics::eom::{HeatingModel, Vehicle6Dof, VehicleOptions};
 use ahv::dynamics::linearize::linearize;
-use ahv::dynamics::mcap_log::McapLog;
-use ahv::dynamics::scenario::{Command, StepCommand};
-use ahv::dynamics::simulate::{
-    Gust, InputChannel, InputEvent, InputShape, SimOptions, SimulationSummary,
-};
+use ahv::dynamics::scenario::StepCommand;
+use ahv::dynamics::simulate::{Gust, InputChannel, InputEvent, InputShape, SimOptions};
 use ahv::dynamics::trim::{TrimAxes, TrimOptions, TrimResult, trim};
+use ahv::error::dynamics_error as dyn_err;
 use ahv::fit::AnyModel;
+use ahv::outputs::dynamics::{corridor_csv, corridor_svg, simulate_to_files};
 use ahv::pipeline::{Control, FlightModel};
+use ahv::plot::{Panel, Series, panels_svg};
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
@@ -120,17 +118,6 @@ fn load(v: &VehicleArgs) -> Result<(AnyModel, Vehicle6Dof)> {
     Ok((model, veh))
 }
 
-fn dyn_err(e: ahv::dynamics::Error) -> anyhow::Error {
-    use ahv::dynamics::Error as E;
-    match e {
-        E::Invalid { .. } | E::Atmosphere(_) | E::NonPhysicalInertia { .. } => {
-            input_error(e.to_string())
-        }
-        other => anyhow::Error::new(other),
-    }
-}
-
-/// Arguments of `ahv trim`.
 #[derive(Args)]
 #[command(
     after_help = "Level, wings-level cruise trim of a model file, all axes at once (Levenberg-Marquardt \
@@ -284,101 +271,6 @@ fn parse_checks(list: &[String]) -> Result<Vec<(f64, f64)>> {
         }
     }
     Ok(out)
-}
-
-fn holds_cell(h: Option<bool>) -> &'static str {
-    match h {
-        Some(true) => "true",
-        Some(false) => "false",
-        None => "",
-    }
-}
-
-fn cell_csv(c: &CorridorCell) -> String {
-    let r = c.trim.root;
-    let mut f = vec![
-        format!("{}", c.speed_m_s),
-        format!("{}", c.altitude_m / 1000.0),
-        format!("{}", c.trim.mach),
-        c.trim.status.as_str().to_string(),
-        fmt_opt(r.map(|x| x.alpha_rad.to_degrees())),
-        fmt_opt(r.map(|x| x.de_rad.to_degrees())),
-        fmt_opt(r.map(|x| x.phi)),
-        format!("{}", c.trim.dynamic_pressure_pa),
-        format!("{}", c.trim.heating_w_m2),
-        fmt_opt(c.trim.residual),
-    ];
-    f.extend(c.holds.iter().map(|h| holds_cell(*h).to_string()));
-    f.push(c.inside.to_string());
-    f.push(c.violated().join(";"));
-    f.push(holds_cell(c.engine_operable).to_string());
-    f.join(",")
-}
-
-/// CSV header of `ahv corridor`.
-const CORRIDOR_HEADER: &str = "speed_m_s,altitude_km,mach,status,alpha_deg,de_deg,phi,dynamic_pressure_pa,heating_w_m2,residual,\
-equilibrium,eq44_45_elevator,eq46_throttle,eq47_alpha,eq48_speed,eq49_dynamic_pressure,eq50_heating,inside,violated,\
-engine_operable";
-
-/// The corridor as the CSV of `ahv corridor` (one row per grid cell, speed outermost).
-pub(crate) fn corridor_csv(cells: &[CorridorCell]) -> String {
-    let mut csv = String::from(CORRIDOR_HEADER);
-    csv.push('\n');
-    for c in cells {
-        csv.push_str(&cell_csv(c));
-        csv.push('\n');
-    }
-    csv
-}
-
-/// The Fig. 7 picture of a corridor grid: inside cells, one boundary line per constraint and
-/// the check points.
-pub(crate) fn corridor_svg<M: ahv::dynamics::ForceModel + ?Sized>(
-    veh: &Vehicle6Dof,
-    model: &M,
-    cells: &[CorridorCell],
-    speeds: &[f64],
-    alts: &[f64],
-    check_cells: &[CorridorCell],
-    opts: &CorridorOptions,
-) -> Result<String> {
-    let bl = boundaries(veh, model, cells, speeds, alts, opts);
-    let mut series = vec![Series {
-        label: "inside (grid)".into(),
-        points: cells
-            .iter()
-            .filter(|c| c.inside)
-            .map(|c| (c.speed_m_s, c.altitude_m / 1000.0))
-            .collect(),
-        markers: true,
-    }];
-    for b in &bl {
-        if b.points.is_empty() {
-            continue;
-        }
-        series.push(Series {
-            label: format!("{} limit", b.name),
-            points: b.points.iter().map(|&(v, h)| (v, h / 1000.0)).collect(),
-            markers: false,
-        });
-    }
-    if !check_cells.is_empty() {
-        series.push(Series {
-            label: "check points".into(),
-            points: check_cells
-                .iter()
-                .map(|c| (c.speed_m_s, c.altitude_m / 1000.0))
-                .collect(),
-            markers: true,
-        });
-    }
-    let panel = Panel {
-        title: "Flight corridor (Eqs. 44-50)".into(),
-        x_label: "V [m/s]".into(),
-        y_label: "H [km]".into(),
-        series,
-    };
-    panels_svg("ahv corridor", &[panel], 1, 900, 650)
 }
 
 pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
@@ -635,91 +527,6 @@ pub(crate) struct SimulateArgs {
     json: bool,
 }
 
-/// One logged sample kept for the time-history figure.
-struct HistoryRow {
-    t_s: f64,
-    altitude_m: f64,
-    v_m_s: f64,
-    alpha_deg: f64,
-    q_deg_s: f64,
-    de_deg: f64,
-    phi: f64,
-    command: Option<Command>,
-}
-
-fn history_svg(rows: &[HistoryRow], title: &str) -> Result<String> {
-    let series = |label: &str, f: &dyn Fn(&HistoryRow) -> f64| Series {
-        label: label.to_string(),
-        points: rows.iter().map(|r| (r.t_s, f(r))).collect(),
-        markers: false,
-    };
-    let panel = |title: &str, y: &str, s: Vec<Series>| Panel {
-        title: title.to_string(),
-        x_label: "t [s]".to_string(),
-        y_label: y.to_string(),
-        series: s,
-    };
-    // With a commanded step, the command and the ramped reference beside H and V.
-    let commanded = rows.iter().any(|r| r.command.is_some());
-    let with_command = |label: &str,
-                        f: &dyn Fn(&HistoryRow) -> f64,
-                        cmd: &dyn Fn(&Command) -> f64,
-                        reference: &dyn Fn(&Command) -> f64| {
-        let mut v = vec![series(label, f)];
-        if commanded {
-            let pick = |g: &dyn Fn(&Command) -> f64| -> Vec<(f64, f64)> {
-                rows.iter()
-                    .filter_map(|r| r.command.as_ref().map(|c| (r.t_s, g(c))))
-                    .collect()
-            };
-            v.push(Series {
-                label: format!("{label} command"),
-                points: pick(cmd),
-                markers: false,
-            });
-            v.push(Series {
-                label: format!("{label} reference (ramp)"),
-                points: pick(reference),
-                markers: false,
-            });
-        }
-        v
-    };
-    let panels = vec![
-        panel(
-            "altitude",
-            "H [m]",
-            with_command("H", &|r| r.altitude_m, &|c| c.altitude_cmd_m, &|c| {
-                c.altitude_ref_m
-            }),
-        ),
-        panel(
-            "speed",
-            "V [m/s]",
-            with_command("V", &|r| r.v_m_s, &|c| c.speed_cmd_m_s, &|c| {
-                c.speed_ref_m_s
-            }),
-        ),
-        panel(
-            "angle of attack",
-            "alpha [deg]",
-            vec![series("alpha", &|r| r.alpha_deg)],
-        ),
-        panel("pitch rate", "q [deg/s]", vec![series("q", &|r| r.q_deg_s)]),
-        panel(
-            "elevator (mean of de1, de2)",
-            "de [deg]",
-            vec![series("de", &|r| r.de_deg)],
-        ),
-        panel(
-            "fuel equivalence ratio",
-            "phi [-]",
-            vec![series("phi", &|r| r.phi)],
-        ),
-    ];
-    panels_svg(title, &panels, 2, 520, 300)
-}
-
 /// The dispersion plot of a Monte Carlo: altitude and speed of every run against time, and the
 /// final altitude error against the C_L factor.
 fn dispersion_svg(
@@ -840,105 +647,6 @@ fn parse_input(text: &str, shape: InputShape) -> Result<InputEvent> {
     })
 }
 
-/// Simulates `flight` from the trim `t` with `control` and writes the MCAP log to `out` (and
-/// the time histories to `plot`); `model_label` and the trim report's scalars go into the log's
-/// metadata.
-pub(crate) fn simulate_to_files(
-    flight: &FlightModel,
-    t: &TrimResult,
-    control: Control,
-    opts: &SimOptions,
-    model_label: &str,
-    out: &std::path::Path,
-    plot: Option<&std::path::Path>,
-) -> Result<SimulationSummary> {
-    let x0 = t.state.unwrap_or_default();
-    let mut meta = std::collections::BTreeMap::new();
-    let tj = to_json(&t.report())?;
-    if let Value::Object(m) = &tj {
-        for (k, v) in m {
-            if !v.is_array() {
-                meta.insert(k.clone(), v.to_string());
-            }
-        }
-    }
-    meta.insert("model".into(), model_label.to_string());
-    meta.insert("controller".into(), control.as_str().into());
-    // A commanded step: the tracking controller (the trim at the commanded point, an input
-    // error when it has none) and its command, logged on /ahv/command beside every sample.
-    let tracking = match control {
-        Control::Track(cmd) => Some(
-            flight
-                .tracking(t, cmd)
-                .map_err(crate::util::pipeline_error)?,
-        ),
-        _ => None,
-    };
-    if let Some(c) = &tracking {
-        meta.insert(
-            "command".into(),
-            serde_json::to_string(&c.command(f64::INFINITY))?,
-        );
-    }
-    let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &meta).map_err(dyn_err)?;
-    if tracking.is_some() {
-        log.add_command_channel().map_err(dyn_err)?;
-    }
-    let commands = tracking.clone();
-    let mut history: Vec<HistoryRow> = Vec::new();
-    let keep = plot.is_some();
-    // Progress in thousandths of the simulated duration, at each logged sample.
-    let pb = crate::util::progress_bar(1000, "simulate");
-    let mut sink = |s: &ahv::dynamics::simulate::Sample| {
-        if opts.duration_s > 0.0 {
-            pb.set_position((1000.0 * (s.t_s / opts.duration_s).clamp(0.0, 1.0)) as u64);
-        }
-        let cmd = commands.as_ref().map(|c| c.command(s.t_s));
-        if let Some(c) = &cmd {
-            log.write_command(c)?;
-        }
-        if keep {
-            history.push(HistoryRow {
-                t_s: s.t_s,
-                altitude_m: s.eval.altitude_m,
-                v_m_s: s.state.v_m_s,
-                alpha_deg: s.eval.angles.alpha_rad.to_degrees(),
-                q_deg_s: s.state.q_rad_s.to_degrees(),
-                de_deg: 0.5 * (s.controls.de1_rad + s.controls.de2_rad).to_degrees(),
-                phi: s.controls.phi,
-                command: cmd,
-            });
-        }
-        log.write(s)
-    };
-    let res = match &tracking {
-        Some(c) => flight.simulate_with(&x0, &mut c.clone(), opts, &mut sink),
-        None => flight.simulate_from(t, control, opts, &mut sink),
-    }
-    .map_err(crate::util::pipeline_error)?;
-    pb.finish_and_clear();
-    let summary = match tracking {
-        Some(c) => res
-            .summary(t)
-            .with_tracking(c.report(&flight.vehicle, &res)),
-        None => res.summary(t),
-    };
-    if let Some(path) = plot {
-        let title = format!(
-            "ahv simulate: V0 {} m/s, H0 {} km, {} s ({})",
-            t.speed_m_s,
-            t.altitude_m / 1000.0,
-            opts.duration_s,
-            res.status.as_str()
-        );
-        atomic_write(path, history_svg(&history, &title)?.as_bytes())
-            .with_context(|| format!("writing {}", path.display()))?;
-    }
-    let bytes = log.finish().map_err(dyn_err)?.into_inner();
-    atomic_write(out, &bytes).with_context(|| format!("writing {}", out.display()))?;
-    Ok(summary)
-}
-
 pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
     let (model, veh) = load(&a.vehicle)?;
     let mut inputs = Vec::new();
@@ -1033,6 +741,7 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
         &a.vehicle.model.display().to_string(),
         &a.out,
         a.plot.as_deref(),
+        &crate::util::CliProgress,
     )?;
     if let (Some((report, histories)), Some(p)) = (&mc, &a.dispersion_plot) {
         atomic_write(p, dispersion_svg(report, histories)?.as_bytes())

@@ -2,16 +2,14 @@
 //! column on any terms.
 
 use crate::cmd_model::fit_error;
-use crate::plot::{Panel, Series, panels_svg};
-use crate::util::{atomic_write, input_error, pipeline_error, print_json, print_text};
+use crate::util::{input_error, pipeline_error, print_json, print_text};
 use ahv::fit::search::SearchOptions;
 use ahv::fit::validate::{CoefficientValidation, validate};
-use ahv::fit::{
-    AnyModel, FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table, report_markdown,
-};
+use ahv::fit::{AnyModel, FitAll, FitOptions, FitSet, Table, VehicleData, fit_all, fit_table};
 use ahv::fitcheck::{ControlSummary, FitColumn, comparison_markdown, control_markdown};
+use ahv::outputs::fit::{VALIDATION_SEED, write_outputs_with};
 use ahv::pipeline::{AeroGrid, EngineGrid, FlightModel, Pipeline};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -323,9 +321,6 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
     Ok(())
 }
 
-/// The seed of the off-grid validation set of `ahv fit --report` and `ahv reproduce`.
-pub(crate) const VALIDATION_SEED: u64 = 2011;
-
 fn load_pipeline(config: Option<&Path>) -> Result<Pipeline> {
     let raw = match config {
         None => ahv::config::Config::default(),
@@ -408,84 +403,6 @@ fn control_section(
          |dalpha| <= 0.1 deg, |d de| <= 0.5 deg, |d dT| <= 0.01, pole within 3 %.\n\n{}",
         control_markdown(("table", &reference), &refs)
     ))
-}
-
-/// Writes the model file `out` and, with `report`, the Markdown report (with `extra` Markdown
-/// after its RE table) and its `<stem>-predicted.svg` beside it.
-pub(crate) fn write_outputs_with(
-    all: &FitAll,
-    out: &Path,
-    report: Option<&Path>,
-    extra: &str,
-) -> Result<()> {
-    atomic_write(out, all.model.to_json_string().as_bytes())
-        .with_context(|| format!("writing {}", out.display()))?;
-    if let Some(report) = report {
-        let stem = report
-            .file_stem()
-            .map_or("fit".to_string(), |s| s.to_string_lossy().into_owned());
-        let svg_name = format!("{stem}-predicted.svg");
-        let svg_path = report
-            .parent()
-            .map_or(PathBuf::from(&svg_name), |p| p.join(&svg_name));
-        atomic_write(&svg_path, predicted_svg(all)?.as_bytes())?;
-        let mut md = report_markdown(
-            all,
-            &all.model.description.clone(),
-            &[("predicted vs data".to_string(), svg_name)],
-        );
-        if !extra.is_empty() {
-            // After the first table (before `## Warnings` / `## Coefficients`).
-            let at = md.find("\n## ").map_or(md.len(), |k| k + 1);
-            md.insert_str(at, &format!("{}\n", extra.trim_start_matches('\n')));
-        }
-        atomic_write(report, md.as_bytes())?;
-    }
-    Ok(())
-}
-
-/// Twelve scatter panels of fitted vs data values (at most 2000 points each, every k-th row).
-fn predicted_svg(all: &FitAll) -> Result<String> {
-    let panels: Vec<Panel> = all
-        .fits
-        .iter()
-        .map(|o| {
-            let n = o.data.len();
-            let stride = n.div_ceil(2000).max(1);
-            let points: Vec<(f64, f64)> = (0..n)
-                .step_by(stride)
-                .map(|i| (o.data[i], o.result.predicted[i]))
-                .collect();
-            let lo = o.data.iter().cloned().fold(f64::INFINITY, f64::min);
-            let hi = o.data.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            Panel {
-                title: format!(
-                    "{} ({}), RE {}",
-                    o.spec.name,
-                    o.spec.equation,
-                    o.result
-                        .stats
-                        .re_percent
-                        .map_or("-".to_string(), |r| format!("{r:.2} %"))
-                ),
-                x_label: format!("data ({})", o.spec.target),
-                y_label: "fit".to_string(),
-                series: vec![
-                    Series {
-                        label: "rows".to_string(),
-                        points,
-                        markers: true,
-                    },
-                    Series {
-                        label: "y = x".to_string(),
-                        points: vec![(lo, lo), (hi, hi)],
-                        markers: false,
-                    },
-                ],
-            }
-        })
-        .collect();
-    panels_svg("Fits of Eqs. 2-13: fitted vs data", &panels, 4, 380, 320)
 }
 
 fn run_generic(a: &FitArgs, data: &Path) -> Result<()> {

@@ -4,8 +4,8 @@ use anyhow::Result;
 use clap::Args;
 
 use crate::cmd_config::load_config;
-use crate::util::{atomic_write, input_error, print_json};
-use ahv::geometry::{Deflections, Vehicle, plot3d, stl, summary::GeometrySummary, svg};
+use crate::util::{input_error, print_json};
+use ahv::geometry::Deflections;
 
 /// Arguments of `ahv geometry`.
 ///
@@ -64,32 +64,9 @@ pub(crate) fn run(a: GeometryArgs) -> Result<()> {
         vehicle = vehicle.with_target_panels(n);
     }
     let d = Deflections::from_deg(a.de1, a.de2, a.dr);
-    let summary = write_files(&vehicle, &d, &a.out)?;
+    let summary = ahv::outputs::geometry::write_files(&vehicle, &d, &a.out)?;
     if a.json {
         print_json(&serde_json::to_value(&summary)?)?;
     }
     Ok(())
-}
-
-/// Writes vehicle.xyz, vehicle.stl, vehicle.svg and geometry.json of `vehicle` at the
-/// deflections `d` into `out`; returns the summary of geometry.json.
-pub(crate) fn write_files(
-    vehicle: &Vehicle,
-    d: &Deflections,
-    out: &std::path::Path,
-) -> Result<GeometrySummary> {
-    let mesh = vehicle.mesh(d);
-    let picture = vehicle
-        .with_target_panels(3000.min(vehicle.target_panels()))
-        .mesh(d);
-    let summary = GeometrySummary::new(vehicle, &mesh);
-    std::fs::create_dir_all(out)?;
-    atomic_write(&out.join("vehicle.xyz"), plot3d::write(&mesh).as_bytes())?;
-    atomic_write(&out.join("vehicle.stl"), &stl::write_binary(&mesh))?;
-    atomic_write(&out.join("vehicle.svg"), svg::render(&picture).as_bytes())?;
-    // Through a JSON value: keys sorted, as `ahv geometry` always wrote them.
-    let mut text = serde_json::to_string_pretty(&serde_json::to_value(&summary)?)?;
-    text.push('\n');
-    atomic_write(&out.join("geometry.json"), text.as_bytes())?;
-    Ok(summary)
 }

@@ -394,7 +394,7 @@ fn write_plots(
     designs: &[ahv::study::DesignResult],
     out: &Path,
 ) -> Result<Vec<String>> {
-    use crate::plot::{Panel, Series, panels_svg};
+    use ahv::plot::{Panel, Series, panels_svg};
     use ahv::study::plots::{MAIN_EFFECT_BINS, main_effects, pareto_front};
     let pairs = |x: &str, y: &str| -> Vec<(f64, f64)> {
         study

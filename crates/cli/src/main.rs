@@ -1,8 +1,9 @@
 //! `ahv`: the command line of the ahv toolchain (see `docs/cli.md` for the contract).
 //!
 //! Every subcommand lives in its own module; `util` holds what they share (range syntax, atomic
-//! writes, JSON output, thread pools, progress bars, the exit-code mapping) and `plot` the SVG
-//! line charts.
+//! writes, JSON output, thread pools, progress bars, the exit-code mapping). The computations,
+//! the files they write and their figures are the library's (`ahv::pipeline`, `ahv::outputs`,
+//! `ahv::plot`, `ahv::reproduce`).
 
 mod cmd_aero;
 mod cmd_atmosphere;
@@ -14,9 +15,7 @@ mod cmd_fit;
 mod cmd_geometry;
 mod cmd_model;
 mod cmd_reproduce;
-mod cmd_reproduce_aero;
 mod cmd_study;
-mod plot;
 mod util;
 
 use clap::{Parser, Subcommand};

@@ -1,30 +1,17 @@
 //! What the subcommands share: range syntax, atomic writes, JSON on stdout, thread pools,
-//! progress bars and the mapping from errors to exit codes.
+//! progress bars (and their hook for library work) and the mapping from errors to exit codes.
 
 use anyhow::{Context, Result};
 use std::io::{IsTerminal, Write};
-use std::path::Path;
 use std::process::ExitCode;
 
-/// Bad input from the user (a file, a flag value): exit code 2, message on stderr.
-#[derive(Debug)]
-pub(crate) struct InputError(pub(crate) String);
-
-impl std::fmt::Display for InputError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for InputError {}
-
-/// Wraps a message as bad input (exit code 2).
-pub(crate) fn input_error(msg: impl Into<String>) -> anyhow::Error {
-    anyhow::Error::new(InputError(msg.into()))
-}
+/// Bad input from the user (a file, a flag value): exit code 2, message on stderr. The
+/// library's type, so that bad input found inside `ahv::outputs` or `ahv::reproduce` maps to the
+/// same exit code.
+pub(crate) use ahv::error::{input_error, pipeline_error};
 
 /// Prints the error chain once on stderr and picks the exit code: 2 when any cause is an
-/// [`InputError`] (or a library error marked as bad input by [`is_input_error`]), else 1.
+/// `ahv::error::InputError`, else 1.
 pub(crate) fn report_error(err: &anyhow::Error) -> ExitCode {
     let mut stderr = std::io::stderr().lock();
     let _ = write!(stderr, "error: {err}");
@@ -32,23 +19,10 @@ pub(crate) fn report_error(err: &anyhow::Error) -> ExitCode {
         let _ = write!(stderr, "\n  caused by: {cause}");
     }
     let _ = writeln!(stderr);
-    if err
-        .chain()
-        .any(|c| c.downcast_ref::<InputError>().is_some())
-    {
+    if ahv::error::is_input(err) {
         ExitCode::from(2)
     } else {
         ExitCode::from(1)
-    }
-}
-
-/// Maps a pipeline error to exit code 2 when its input was bad, 1 otherwise; the message names
-/// the step.
-pub(crate) fn pipeline_error(e: ahv::pipeline::Error) -> anyhow::Error {
-    if e.is_input() {
-        input_error(e.to_string())
-    } else {
-        anyhow::Error::new(e)
     }
 }
 
@@ -125,11 +99,10 @@ pub(crate) fn sweep_axis(
     }
 }
 
-/// Writes `bytes` to `path` atomically ([`ahv::io::atomic_write`]: a temporary file in the same
-/// folder, fsync, rename). An interrupted run never leaves a truncated file under the final name.
-pub(crate) fn atomic_write(path: &Path, bytes: &[u8]) -> Result<()> {
-    ahv::io::atomic_write(path, bytes).with_context(|| format!("writing {}", path.display()))
-}
+/// Writes `bytes` to `path` atomically (`ahv::outputs::write_file`: a temporary file in the
+/// same folder, fsync, rename). An interrupted run never leaves a truncated file under the final
+/// name.
+pub(crate) use ahv::outputs::write_file as atomic_write;
 
 /// Prints exactly one JSON object (pretty, trailing newline) on stdout.
 pub(crate) fn print_json(value: &serde_json::Value) -> Result<()> {
@@ -292,12 +265,31 @@ pub(crate) fn progress_bar(len: u64, what: &str) -> Progress {
     }
 }
 
-/// Formats a float for CSV/JSON text: Rust's shortest round-trip `Display` (lossless and
-/// deterministic); `None` becomes an empty cell.
-pub(crate) fn fmt_opt(v: Option<f64>) -> String {
-    match v {
-        Some(x) => format!("{x}"),
-        None => String::new(),
+/// Formats a float for CSV/JSON text: shortest round-trip `Display`, `None` an empty cell.
+pub(crate) use ahv::outputs::dynamics::fmt_opt;
+
+/// The CLI's progress hook for library work: each bar is a [`progress_bar`] (indicatif on a
+/// terminal, a line every few seconds otherwise, nothing with `--quiet`).
+pub(crate) struct CliProgress;
+
+impl ahv::progress::Progress for CliProgress {
+    fn bar(&self, len: u64, what: &str) -> Box<dyn ahv::progress::Bar + '_> {
+        Box::new(progress_bar(len, what))
+    }
+}
+
+impl ahv::progress::Bar for Progress {
+    fn inc(&self, n: u64) {
+        Progress::inc(self, n);
+    }
+    fn set_position(&self, pos: u64) {
+        Progress::set_position(self, pos);
+    }
+    fn set_message(&self, what: &str) {
+        Progress::set_message(self, what);
+    }
+    fn finish(&self) {
+        self.finish_and_clear();
     }
 }
 

@@ -13,6 +13,7 @@ mod export;
 mod fit;
 mod gas;
 mod geometry;
+mod reproduce;
 mod source;
 mod study;
 mod thermo;
@@ -42,5 +43,6 @@ fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     engine::register(m)?;
     study::register(m)?;
     export::register(m)?;
+    reproduce::register(m)?;
     Ok(())
 }

@@ -68,6 +68,8 @@ __all__ = [
     # --- export ---
     "export_jsbsim",
     "export_c",
+    # --- the whole paper into a folder (`ahv reproduce`) ---
+    "reproduce",
     # --- design studies ---
     "study",
     # --- labelled results, state space, figures (ahv.plot: import it, needs matplotlib) ---

@@ -421,3 +421,16 @@ def export_c(
     name: str = "ahv_model",
 ) -> dict[str, Any]:
     """`NAME.h` and `NAME.c` of `ahv export c`; {"header", "source", "name"}."""
+
+# --- reproduce (the whole paper into a folder, as `ahv reproduce`) ---
+__all__ += ["reproduce"]
+
+def reproduce(
+    out: str | PathLike[str],
+    preset: str | None = "paper",
+    quick: bool = False,
+    config: str | PathLike[str] | None = None,
+    threads: int | None = None,
+) -> dict[str, Any]:
+    """The files and report.md of `ahv reproduce` in `out` (GIL released);
+    {"out", "markdown", "files", "kind", "steps", "total_secs"}."""

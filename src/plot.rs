@@ -1,29 +1,30 @@
 //! SVG line charts (plotters' SVG backend): one function that lays out panels of x–y series,
-//! used by every figure the CLI writes (Figs. 3, 4, 6, 7 of the paper, time histories, fits).
+//! used by every figure the front ends write (Figs. 3, 4, 6, 7 of the paper, time histories,
+//! fits), from the CLI's subcommands and from `ahv::reproduce` alike.
 
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 
 /// One curve of a panel.
-pub(crate) struct Series {
+pub struct Series {
     /// Legend text.
-    pub(crate) label: String,
+    pub label: String,
     /// Points in drawing order; non-finite points are skipped.
-    pub(crate) points: Vec<(f64, f64)>,
+    pub points: Vec<(f64, f64)>,
     /// Draw markers instead of a line (scatter).
-    pub(crate) markers: bool,
+    pub markers: bool,
 }
 
 /// One chart of a figure.
-pub(crate) struct Panel {
+pub struct Panel {
     /// Chart title.
-    pub(crate) title: String,
+    pub title: String,
     /// X-axis label (with unit).
-    pub(crate) x_label: String,
+    pub x_label: String,
     /// Y-axis label (with unit).
-    pub(crate) y_label: String,
+    pub y_label: String,
     /// Curves.
-    pub(crate) series: Vec<Series>,
+    pub series: Vec<Series>,
 }
 
 const COLORS: [RGBColor; 8] = [
@@ -55,13 +56,10 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// Renders `panels` on a grid of `cols` columns, each `w`×`h` pixels, and returns the SVG text.
-pub(crate) fn panels_svg(
-    title: &str,
-    panels: &[Panel],
-    cols: usize,
-    w: u32,
-    h: u32,
-) -> Result<String> {
+///
+/// # Errors
+/// A drawing error of plotters (named `plot: …`).
+pub fn panels_svg(title: &str, panels: &[Panel], cols: usize, w: u32, h: u32) -> Result<String> {
     let cols = cols.max(1);
     let rows = panels.len().div_ceil(cols).max(1);
     let mut svg = String::new();
