@@ -1,15 +1,16 @@
 //! The files the front ends write, in one implementation for the CLI's subcommands, the Python
 //! wheel and `ahv::reproduce`: geometry files, the aero sidecar and Figs. 3-4, Fig. 6, the
 //! corridor CSV and Fig. 7, the MCAP log and time histories of a simulation, the fit report and
-//! its figure. Every file goes through [`write_file`] (atomic, see [`crate::io::atomic_write`]);
-//! the functions return [`anyhow::Result`] whose bad-input causes are
-//! [`crate::error::InputError`].
+//! its figure, the figures of a design study. Every file goes through [`write_file`] (atomic,
+//! see [`crate::io::atomic_write`]); the functions return [`anyhow::Result`] whose bad-input
+//! causes are [`crate::error::InputError`].
 
 pub mod aero;
 pub mod dynamics;
 pub mod engine;
 pub mod fit;
 pub mod geometry;
+pub mod study;
 
 use anyhow::{Context, Result};
 use std::path::Path;

@@ -143,3 +143,52 @@ pub fn reproduce(req: &ReproduceRequest, progress: &dyn Progress) -> Result<Repr
         report,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_requests_are_input_errors() {
+        let dir = std::env::temp_dir().join(format!("ahv-reproduce-{}", std::process::id()));
+        let both = ReproduceRequest {
+            out: dir.join("out"),
+            preset: Some("winged-cone".into()),
+            config: Some(dir.join("v.toml")),
+            ..Default::default()
+        };
+        let e = reproduce(&both, &crate::progress::NoProgress).unwrap_err();
+        assert!(crate::error::is_input(&e), "{e:#}");
+        assert!(e.to_string().contains("not both"), "{e:#}");
+        let unknown = ReproduceRequest {
+            out: dir.join("out"),
+            preset: Some("x-43".into()),
+            ..Default::default()
+        };
+        let e = reproduce(&unknown, &crate::progress::NoProgress).unwrap_err();
+        assert!(crate::error::is_input(&e) && e.to_string().contains("winged-cone"));
+        assert!(
+            !dir.join("out").exists(),
+            "nothing written before the input is checked"
+        );
+    }
+
+    #[test]
+    fn files_are_relative_sorted_once() {
+        let dir = std::env::temp_dir().join(format!("ahv-reproduce-out-{}", std::process::id()));
+        let out = clock::Out::new(&dir);
+        out.write(&out.join("b.txt"), b"b").unwrap();
+        out.write(&out.join("a.txt"), b"a").unwrap();
+        out.record(&out.join("b.txt"));
+        out.record(&out.join("geometry").join("vehicle.stl"));
+        assert_eq!(
+            out.files(),
+            [
+                PathBuf::from("a.txt"),
+                PathBuf::from("b.txt"),
+                Path::new("geometry").join("vehicle.stl")
+            ]
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}

@@ -19,7 +19,9 @@ def split_timing(text: str) -> tuple[str, list[str]]:
     """The report before `## Timing`, and the step names of the timing table (not the times)."""
     head, sep, timing = text.partition("\n## Timing\n")
     assert sep, "report.md has a timing section"
-    names = [line.split("|")[1].strip() for line in timing.splitlines() if line.startswith("| ")]
+    rows = [line for line in timing.splitlines() if line.startswith("| ")]
+    assert rows[0] == "| step | seconds |"
+    names = [line.split("|")[1].strip() for line in rows[1:]]
     return head, names
 
 
