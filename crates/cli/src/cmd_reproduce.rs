@@ -30,7 +30,7 @@ the reader); a step that fails stops the run with exit code 1 and the step's nam
 
 A vehicle without an engine (--preset winged-cone, or any [[vehicle.components]] config) runs
 the steps that apply to it: geometry, the aero database and figures, the fits of the six aero
-coefficients, and for the winged-cone the comparison with NASA TM-102610 (tm102610_comparison.svg).
+coefficients, and for --preset winged-cone the comparison with NASA TM-102610 (tm102610_comparison.svg).
 
 Examples:
   ahv reproduce --out out            # the full run
