@@ -60,7 +60,7 @@ pub struct TrendRow {
     pub phi: f64,
     /// The engine row's status (`ok`, `choked`, ...).
     pub status: &'static str,
-    /// Uninstalled thrust T_c [N].
+    /// Uninstalled thrust T_c (N).
     pub thrust_uninstalled_n: Option<f64>,
     /// The afterbody's fraction of the total thrust.
     pub afterbody_share: Option<f64>,
@@ -111,7 +111,7 @@ pub struct Scenario {
 /// One row of the design iteration: the patch's description and what the pipeline found.
 #[derive(Clone, Debug)]
 pub struct IterationRow {
-    /// Moment reference x, z [m], as printed.
+    /// Moment reference x, z (m), as printed.
     pub moment_ref: String,
     /// Tail root/tip chord, height, LE sweep, as printed.
     pub tail: String,
@@ -134,7 +134,7 @@ pub struct PaperReport {
     pub geometry: GeometrySummary,
     /// Windward and leeward method per component.
     pub methods: BTreeMap<String, (String, String)>,
-    /// Per Mach of Fig. 3: the largest L/D and the α [deg] where it occurs.
+    /// Per Mach of Fig. 3: the largest L/D and the α (deg) where it occurs.
     pub max_l_over_d: Vec<(f64, Option<(f64, f64)>)>,
     /// The engine operating points at Mach 5, 6, 7 (Mach as printed).
     pub engine_points: Vec<(String, EnginePoint)>,
@@ -167,7 +167,7 @@ pub struct AeroOnlyReport {
     pub rows: usize,
     /// Windward and leeward method per component.
     pub methods: Vec<(String, (String, String))>,
-    /// Per Mach of the figures: the largest L/D and the α [deg] where it occurs.
+    /// Per Mach of the figures: the largest L/D and the α (deg) where it occurs.
     pub max_l_over_d: Vec<(f64, Option<(f64, f64)>)>,
     /// The fits of the six aero coefficients.
     pub fits: Vec<FitOutcome>,
