@@ -887,6 +887,9 @@ pub struct SurfacePoint {
     pub point: AeroPoint,
     /// Per panel, in component order (the order of [`MeshSource::surface_mesh`]).
     pub panels: Vec<PanelFlow>,
+    /// The components in panel order: name and number of panels (the `component` cell array
+    /// indexes this list).
+    pub component_panels: Vec<(String, usize)>,
     /// The triangles, when the source has them.
     pub mesh: Option<SurfaceMesh>,
     /// The free stream.
@@ -921,12 +924,14 @@ pub fn surface_point<S: MeshSource + ?Sized>(
     let mut components = BTreeMap::new();
     let mut friction_components = BTreeMap::new();
     let mut panels = Vec::with_capacity(set.len());
+    let mut component_panels = Vec::with_capacity(prep.names().len());
     let mut max_q: Option<f64> = None;
     for (g, name) in prep.names().iter().enumerate() {
         let c = prep.choices()[g];
         let mut r = vl.inner.integrate(&k.methods, c, set, g, v);
         let first = panels.len();
         let f = vl.friction_group(&k, c, set.group_geometry(g), v, Some(&mut panels));
+        component_panels.push((name.clone(), panels.len() - first));
         if viscous_on {
             r.sums.add(&f);
         } else {
@@ -994,6 +999,7 @@ pub fn surface_point<S: MeshSource + ?Sized>(
             rates: None,
         },
         panels,
+        component_panels,
         mesh: source.surface_mesh(deflections)?,
         free,
     })
@@ -1001,12 +1007,23 @@ pub fn surface_point<S: MeshSource + ?Sized>(
 
 impl SurfacePoint {
     /// The per-panel cell data of `ahv aero surface` (name, one value per panel, in panel
-    /// order): `cp`, `p_pa`, and with the viscous model `cf`, `tau_w_pa`, `heat_flux_w_m2`,
-    /// `t_wall_k`, `running_length_m`, `turbulent` (1 or 0).
+    /// order): `component` (the panel's index into [`SurfacePoint::component_panels`], the
+    /// report's `component_names`), `cp`, `p_pa`, and with the viscous model `cf`, `tau_w_pa`,
+    /// `heat_flux_w_m2`, `t_wall_k`, `running_length_m`, `turbulent` (1 or 0).
     pub fn cell_data(&self) -> Vec<(&'static str, Vec<f64>)> {
         let col =
             |f: &dyn Fn(&PanelFlow) -> f64| -> Vec<f64> { self.panels.iter().map(f).collect() };
-        let mut out = vec![("cp", col(&|p| p.cp)), ("p_pa", col(&|p| p.p_pa))];
+        let component: Vec<f64> = self
+            .component_panels
+            .iter()
+            .enumerate()
+            .flat_map(|(i, (_, n))| std::iter::repeat_n(i as f64, *n))
+            .collect();
+        let mut out = vec![
+            ("component", component),
+            ("cp", col(&|p| p.cp)),
+            ("p_pa", col(&|p| p.p_pa)),
+        ];
         if self.point.viscous.is_some() {
             out.extend([
                 ("cf", col(&|p| p.cf)),
@@ -1033,6 +1050,8 @@ pub struct SurfaceReport {
     pub cells: usize,
     /// Names of the per-cell arrays, in file order.
     pub cell_data: Vec<String>,
+    /// The component names in the order the `component` cell array indexes them (panel order).
+    pub component_names: Vec<String>,
 }
 
 /// [`surface_point`] at `inputs` in interface units and its report. `viscous`: the settings
@@ -1077,6 +1096,7 @@ pub fn surface_report<S: MeshSource + ?Sized>(
             .into_iter()
             .map(|(n, _)| n.to_string())
             .collect(),
+        component_names: sp.component_panels.iter().map(|(n, _)| n.clone()).collect(),
     };
     Ok((sp, report))
 }

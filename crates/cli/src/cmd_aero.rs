@@ -78,6 +78,8 @@ pub(crate) enum AeroCommand {
     ///
     /// Writes a VTK XML unstructured grid (.vtu, ASCII; opens in ParaView, VisIt and meshio)
     /// with one triangle per panel of the aerodynamic components and the cell data
+    ///   component        the panel's component, an index into the JSON's component_names
+    ///                    (threshold on it in ParaView to see one wing, the tail, the body)
     ///   cp               pressure coefficient (the configured inviscid methods)
     ///   p_pa             static pressure [Pa] (US76 at --altitude-km, default 30 km)
     /// and with --viscous
@@ -529,13 +531,7 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
         let source = StlSource::read_parts(readers, reference)
             .map_err(|e| input_error(format!("--mesh: {e}")))?;
         // An open or degenerate surface runs, and says so: on stderr and in the report.
-        {
-            use std::io::Write as _;
-            let mut err = std::io::stderr().lock();
-            for w in source.warnings() {
-                let _ = writeln!(err, "warning: {w}");
-            }
-        }
+        crate::util::warn(source.warnings());
         let mut config = AeroConfig::default();
         config.components.extend(methods);
         let laws = MethodLaws::new(&config, source.component_names())
@@ -592,8 +588,8 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
     })
 }
 
-/// The sidecar's description of a vehicle source: its configuration file, reference values,
-/// `[aero]` section and the methods per component.
+/// The sidecar's description of a vehicle source: its configuration file, every parameter
+/// value (`parameters`), reference values, `[aero]` section and the methods per component.
 pub(crate) fn vehicle_description(
     config: Option<&Path>,
     source: &VehicleSource,
@@ -620,6 +616,9 @@ pub(crate) fn vehicle_description(
         },
         "aero": aero,
         "methods": methods,
+        // Every parameter value of the vehicle (the `[vehicle]` section as the loader
+        // resolved it, defaults filled in), so that the table traces to its vehicle.
+        "parameters": source.vehicle().config(),
     })
 }
 

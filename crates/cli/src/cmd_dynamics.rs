@@ -182,6 +182,7 @@ pub(crate) fn run_trim(a: TrimArgs) -> Result<()> {
         &trim_opts(a.axes),
     )
     .map_err(dyn_err)?;
+    crate::util::warn(&t.outside_validity);
     if a.json {
         print_json(&to_json(&t.report())?)
     } else {
@@ -438,6 +439,7 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
         atomic_write(p, svg.as_bytes())?;
     }
     let summary = CorridorSummary::new(&cells, &check_cells);
+    crate::util::warn(&summary.warnings);
     if a.json {
         let mut v = to_json(&summary)?;
         if let Value::Object(m) = &mut v {
@@ -507,6 +509,7 @@ pub(crate) fn run_linearize(a: LinearizeArgs) -> Result<()> {
     let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
     let (x0, u0) = (t.state.unwrap_or_default(), t.controls.unwrap_or_default());
     let lin = linearize(&veh, &model, &x0, &u0).map_err(dyn_err)?;
+    crate::util::warn(&t.outside_validity);
     if a.json {
         print_json(&to_json(&lin.report(&t))?)
     } else {
@@ -1039,6 +1042,7 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
             .with_context(|| format!("writing {}", p.display()))?;
     }
     let mc = mc.map(|(report, _)| report);
+    crate::util::warn(&res.warnings);
     if a.json {
         let mut v = to_json(&res)?;
         if let Value::Object(m) = &mut v {

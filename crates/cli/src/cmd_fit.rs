@@ -301,13 +301,7 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
         let _ = report;
     }
     write_outputs_with(all, out, a.report.as_deref(), &extra)?;
-    {
-        use std::io::Write;
-        let mut err = std::io::stderr().lock();
-        for w in &all.model.warnings {
-            let _ = writeln!(err, "warning: {w}");
-        }
-    }
+    crate::util::warn(&all.model.warnings);
     if a.json {
         let mut r = all.report(&aero_t, &engine_t);
         r.validation = validation;
@@ -505,13 +499,7 @@ fn run_generic(a: &FitArgs, data: &Path) -> Result<()> {
         ..Default::default()
     };
     let (list, fit) = fit_table(&table, target, terms, &opts).map_err(fit_error)?;
-    {
-        use std::io::Write;
-        let mut err = std::io::stderr().lock();
-        for w in &fit.warnings {
-            let _ = writeln!(err, "warning: {w}");
-        }
-    }
+    crate::util::warn(&fit.warnings);
     if a.json {
         print_json(&serde_json::to_value(fit.report(list.texts()))?)?;
     } else {

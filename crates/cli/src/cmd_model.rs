@@ -305,11 +305,7 @@ fn run_paper(a: PaperArgs) -> Result<()> {
     let m = Model::paper(&r);
     atomic_write(&a.out, m.to_json_string().as_bytes())
         .with_context(|| format!("writing {}", a.out.display()))?;
-    let mut err = std::io::stderr().lock();
-    for w in &m.warnings {
-        use std::io::Write;
-        let _ = writeln!(err, "warning: {w}");
-    }
+    crate::util::warn(&m.warnings);
     if a.json {
         let readings: serde_json::Map<String, serde_json::Value> = READINGS
             .iter()

@@ -140,6 +140,16 @@ pub(crate) fn print_json(value: &serde_json::Value) -> Result<()> {
 }
 
 /// Writes a line of text on stdout (the CLI's only way to print, so the lint stays on).
+/// Prints each of `warnings` to stderr as `warning: ...` (stdout stays the report, JSON or
+/// text); a closed stderr is ignored.
+pub(crate) fn warn<W: std::fmt::Display>(warnings: impl IntoIterator<Item = W>) {
+    use std::io::Write as _;
+    let mut err = std::io::stderr().lock();
+    for w in warnings {
+        let _ = writeln!(err, "warning: {w}");
+    }
+}
+
 pub(crate) fn print_text(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
     out.write_all(text.as_bytes())?;

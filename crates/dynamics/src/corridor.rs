@@ -139,6 +139,11 @@ pub struct CorridorSummary {
     pub constraints: [&'static str; 7],
     /// The checked points.
     pub checks: Vec<CorridorCheck>,
+    /// Where points the corridor holds inside lie outside the model's validity (per
+    /// quantity: how many, over which values; then each checked point's own), so that the
+    /// corridor is not read as the model's where the model extrapolates. Mach outside its
+    /// range is not listed: it is Eq. 48's constraint, and such points are outside.
+    pub warnings: Vec<String>,
 }
 
 impl CorridorSummary {
@@ -149,8 +154,64 @@ impl CorridorSummary {
             inside: cells.iter().filter(|c| c.inside).count(),
             constraints: CONSTRAINTS,
             checks: checks.iter().map(CorridorCell::check).collect(),
+            warnings: corridor_warnings(cells, checks),
         }
     }
+}
+
+/// The `warnings` of [`CorridorSummary`].
+fn corridor_warnings(cells: &[CorridorCell], checks: &[CorridorCell]) -> Vec<String> {
+    use crate::model::{OutsideValidity, short};
+    let inside: Vec<&CorridorCell> = cells.iter().filter(|c| c.inside).collect();
+    // Per quantity (first-seen order): count, value span and range.
+    let mut per: Vec<(&'static str, usize, f64, f64, crate::model::Interval)> = Vec::new();
+    for c in &inside {
+        for w in c
+            .trim
+            .outside_validity
+            .iter()
+            .filter(|w| w.quantity != "mach")
+        {
+            match per.iter_mut().find(|p| p.0 == w.quantity) {
+                Some(p) => {
+                    p.1 += 1;
+                    p.2 = p.2.min(w.value);
+                    p.3 = p.3.max(w.value);
+                }
+                None => per.push((w.quantity, 1, w.value, w.value, w.range)),
+            }
+        }
+    }
+    let mut out: Vec<String> = per
+        .into_iter()
+        .map(|(q, n, lo, hi, r)| {
+            format!(
+                "{n} of the {} points inside the corridor have {q} outside the model's validity \
+                 {} to {} ({} to {}): the model extrapolates there",
+                inside.len(),
+                short(r.min),
+                short(r.max),
+                short(lo),
+                short(hi)
+            )
+        })
+        .collect();
+    for c in checks {
+        let ws: Vec<&OutsideValidity> = c
+            .trim
+            .outside_validity
+            .iter()
+            .filter(|w| w.quantity != "mach")
+            .collect();
+        for w in ws {
+            out.push(format!(
+                "check point {} m/s, {} km: {w}",
+                short(c.speed_m_s),
+                short(c.altitude_m / 1000.0)
+            ));
+        }
+    }
+    out
 }
 
 impl CorridorCell {
@@ -570,5 +631,36 @@ mod tests {
             assert_eq!(bits(x), bits(y));
             assert_eq!(x.holds, y.holds);
         }
+        // The points inside at 23-24 km lie below Table 3's 25-35 km: the summary counts them
+        // (Mach is not listed: Eq. 48 already bounds it) and names the check point's own.
+        let low: Vec<f64> = a
+            .iter()
+            .filter(|c| c.inside && c.altitude_m < 25_000.0)
+            .map(|c| c.altitude_m / 1000.0)
+            .collect();
+        let inside_low = low.len();
+        assert!(inside_low > 0);
+        let (lo, hi) = low
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                (l.min(x), h.max(x))
+            });
+        let check = corridor_point(&v, &m, 1800.0, 24_000.0, &CorridorOptions::default()).unwrap();
+        let s = CorridorSummary::new(&a, std::slice::from_ref(&check));
+        let inside = a.iter().filter(|c| c.inside).count();
+        assert_eq!(
+            s.warnings[0],
+            format!(
+                "{inside_low} of the {inside} points inside the corridor have altitude_km outside \
+                 the model's validity 25 to 35 ({lo} to {hi}): the model extrapolates there"
+            )
+        );
+        assert!(s.warnings.iter().all(|w| !w.contains("mach =")));
+        assert!(
+            s.warnings
+                .last()
+                .unwrap()
+                .starts_with("check point 1800 m/s, 24 km: altitude_km = 24 outside")
+        );
     }
 }

@@ -135,6 +135,95 @@ impl Validity {
     }
 }
 
+/// One quantity of a flight point outside a model's [`Validity`]: the fit extrapolates there.
+/// The front ends print it (`warnings` of the trim, corridor and simulation reports; a
+/// `UserWarning` in Python) as "`quantity` = value outside the model's validity min to max",
+/// in interface units (degrees, km).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutsideValidity {
+    /// The quantity's interface name (`mach`, `altitude_km`, `alpha_deg`, `beta_deg`,
+    /// `de1_deg`, `de2_deg`, `dr_deg`, `phi`).
+    pub quantity: &'static str,
+    /// Its value, in interface units.
+    pub value: f64,
+    /// The model's range, in interface units.
+    pub range: Interval,
+}
+
+/// `x` rounded to 6 significant digits for a message (`0.571429`, not `0.5714285714285714`).
+pub(crate) fn short(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
+
+impl std::fmt::Display for OutsideValidity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} = {} outside the model's validity {} to {}: the model extrapolates here",
+            self.quantity,
+            short(self.value),
+            short(self.range.min),
+            short(self.range.max)
+        )
+    }
+}
+
+/// A flight point to check against a [`Validity`] (SI and radians; `None`: not checked).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ValidityPoint {
+    /// Mach number.
+    pub mach: Option<f64>,
+    /// Altitude \[m\].
+    pub altitude_m: Option<f64>,
+    /// Angle of attack \[rad\].
+    pub alpha_rad: Option<f64>,
+    /// Sideslip \[rad\].
+    pub beta_rad: Option<f64>,
+    /// Port elevon \[rad\].
+    pub de1_rad: Option<f64>,
+    /// Starboard elevon \[rad\].
+    pub de2_rad: Option<f64>,
+    /// Rudder \[rad\].
+    pub dr_rad: Option<f64>,
+    /// δT.
+    pub phi: Option<f64>,
+}
+
+impl Validity {
+    /// The quantities of `p` outside this box, in the order of [`ValidityPoint`]'s fields
+    /// (bounds included, as [`Interval::contains`]; a non-finite value counts as outside).
+    pub fn outside(&self, p: &ValidityPoint) -> Vec<OutsideValidity> {
+        let deg = f64::to_degrees;
+        let km = |x: f64| x / 1000.0;
+        let id = |x: f64| x;
+        let checks: [(&'static str, Option<f64>, Interval, &dyn Fn(f64) -> f64); 8] = [
+            ("mach", p.mach, self.mach, &id),
+            ("altitude_km", p.altitude_m, self.altitude_m, &km),
+            ("alpha_deg", p.alpha_rad, self.alpha_rad, &deg),
+            ("beta_deg", p.beta_rad, self.beta_rad, &deg),
+            ("de1_deg", p.de1_rad, self.de_rad, &deg),
+            ("de2_deg", p.de2_rad, self.de_rad, &deg),
+            ("dr_deg", p.dr_rad, self.dr_rad, &deg),
+            ("phi", p.phi, self.phi, &id),
+        ];
+        checks
+            .into_iter()
+            .filter_map(|(quantity, v, iv, to)| {
+                let v = v?;
+                (!iv.contains(v)).then(|| OutsideValidity {
+                    quantity,
+                    value: to(v),
+                    range: Interval::new(to(iv.min), to(iv.max)),
+                })
+            })
+            .collect()
+    }
+}
+
 /// A force model: the twelve coefficient fits of Eqs. 2–13 and their totals, or anything else
 /// giving the same quantities. Implementations are pure and cheap (called ~10⁶ times per run).
 ///
@@ -166,5 +255,48 @@ impl<M: ForceModel + ?Sized> ForceModel for &M {
     }
     fn environment(&self) -> crate::environment::Environment {
         (**self).environment()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn outside_names_each_quantity_in_interface_units() {
+        let v = Validity::paper_table3();
+        let d = f64::to_radians;
+        let inside = ValidityPoint {
+            mach: Some(6.0),
+            altitude_m: Some(30_000.0),
+            alpha_rad: Some(d(2.0)),
+            beta_rad: Some(0.0),
+            de1_rad: Some(d(20.0)),
+            de2_rad: Some(d(-20.0)),
+            dr_rad: Some(0.0),
+            phi: Some(1.0),
+        };
+        assert!(v.outside(&inside).is_empty(), "bounds are inside");
+        let out = v.outside(&ValidityPoint {
+            mach: Some(1788.2 / 300.0),
+            altitude_m: Some(24_400.0),
+            alpha_rad: Some(d(12.5)),
+            phi: Some(f64::NAN),
+            ..inside
+        });
+        let names: Vec<&str> = out.iter().map(|w| w.quantity).collect();
+        assert_eq!(names, ["altitude_km", "alpha_deg", "phi"]);
+        assert_eq!(
+            out[0].to_string(),
+            "altitude_km = 24.4 outside the model's validity 25 to 35: the model extrapolates here"
+        );
+        // Degrees at the interface, 6 significant digits in the message.
+        assert!((out[1].value - 12.5).abs() < 1e-12);
+        assert!(out[1].to_string().starts_with("alpha_deg = 12.5 outside"));
+        assert!(out[1].to_string().contains(" -2 to 10:"));
+        // Unchecked quantities are not reported.
+        assert!(v.outside(&ValidityPoint::default()).is_empty());
+        assert_eq!(short(0.5714285714285714), 0.571429);
+        assert_eq!(short(-1234567.0), -1234570.0);
     }
 }

@@ -302,6 +302,9 @@ pub struct SimResult {
     pub fuel_used_kg: f64,
     /// Detail of the stop (which quantity left which range).
     pub detail: Option<String>,
+    /// Where the run left the model's validity without stopping (the altitude; Mach, α and β
+    /// stop it with `left_model_range`, and the controls are saturated to their ranges).
+    pub warnings: Vec<String>,
 }
 
 /// The summary of a run that `ahv simulate --json` prints and `ahv.simulate` returns: `status`,
@@ -331,6 +334,9 @@ pub struct SimulationSummary {
     /// A commanded step's command and tracking errors at `t_end_s`
     /// ([`crate::scenario::TrackingController::report`]); `None` without a step.
     pub tracking: Option<crate::scenario::TrackingReport>,
+    /// Where the run (and, prefixed `trim:`, the trim it started from) left the model's
+    /// validity: the model extrapolates there. Empty inside.
+    pub warnings: Vec<String>,
 }
 
 impl SimulationSummary {
@@ -360,6 +366,12 @@ impl SimResult {
             detail: self.detail.clone(),
             trim: trim.report(),
             tracking: None,
+            warnings: trim
+                .outside_validity
+                .iter()
+                .map(|w| format!("trim: {w}"))
+                .chain(self.warnings.iter().cloned())
+                .collect(),
         }
     }
 }
@@ -428,7 +440,10 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         max_speed_deviation_m_s: 0.0,
         fuel_used_kg: 0.0,
         detail: None,
+        warnings: Vec::new(),
     };
+    // The first time the altitude leaves the model's range, and its extreme outside.
+    let mut altitude_out: Option<(f64, f64)> = None;
     // The checks after the state's own (finite, above ground: at the top of the loop).
     let check = |e: &Evaluation| -> Option<(SimStatus, String)> {
         if !(e.lift_n.is_finite() && e.drag_n.is_finite() && e.thrust_n.is_finite()) {
@@ -483,10 +498,25 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
             res.detail = Some("a state is not finite".into());
             break;
         }
-        if veh.altitude_m(&x) <= 0.0 {
+        let h = veh.altitude_m(&x);
+        if h <= 0.0 {
             res.status = SimStatus::Ground;
-            res.detail = Some(format!("altitude_m = {}", veh.altitude_m(&x)));
+            res.detail = Some(format!("altitude_m = {h}"));
             break;
+        }
+        if !validity.altitude_m.contains(h) {
+            let mid = 0.5 * (validity.altitude_m.min + validity.altitude_m.max);
+            altitude_out = Some(match altitude_out {
+                None => (t, h),
+                Some((t0, ext)) => (
+                    t0,
+                    if (h - mid).abs() > (ext - mid).abs() {
+                        h
+                    } else {
+                        ext
+                    },
+                ),
+            });
         }
         let mut u = controller.controls(t, &x).to_array();
         for ev in &opts.inputs {
@@ -573,6 +603,18 @@ pub fn simulate<M: ForceModel + ?Sized, C: Controller + ?Sized>(
         }
         res.steps += 1;
     }
+    if let Some((t0, ext)) = altitude_out {
+        let w = crate::model::OutsideValidity {
+            quantity: "altitude_km",
+            value: ext / 1000.0,
+            range: crate::model::Interval::new(
+                validity.altitude_m.min / 1000.0,
+                validity.altitude_m.max / 1000.0,
+            ),
+        };
+        res.warnings
+            .push(format!("from t = {} s: {w}", crate::model::short(t0)));
+    }
     Ok(res)
 }
 
@@ -630,6 +672,40 @@ mod tests {
         // The doublet actually disturbed the flight.
         assert!(r.max_altitude_deviation_m > 1e-3);
         assert!(r.fuel_used_kg > 0.0);
+        // Table 6's point 1 (24.4 km) lies below Table 3's altitudes (25-35 km): the run
+        // says so from its first step, with the extreme altitude outside.
+        assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+        assert!(
+            r.warnings[0].starts_with("from t = 0 s: altitude_km = 24.")
+                && r.warnings[0].ends_with(
+                    "outside the model's validity 25 to 35: the model extrapolates here"
+                ),
+            "{}",
+            r.warnings[0]
+        );
+        // The same run on a model valid over every altitude has nothing to say.
+        struct AllAltitudes(PaperEquations);
+        impl ForceModel for AllAltitudes {
+            fn coefficients(
+                &self,
+                x: &crate::model::ForceInputs,
+            ) -> crate::model::ForceCoefficients {
+                self.0.coefficients(x)
+            }
+            fn airframe(&self) -> crate::model::AirframeData {
+                self.0.airframe()
+            }
+            fn validity(&self) -> Validity {
+                Validity {
+                    altitude_m: crate::model::Interval::new(0.0, 86_000.0),
+                    ..self.0.validity()
+                }
+            }
+        }
+        let mut c = LqrController::design(&lin, &x0, &u0, &LqrWeights::default()).unwrap();
+        let r = simulate(&veh, &AllAltitudes(m), &x0, &mut c, &opts, &mut |_| Ok(())).unwrap();
+        assert_eq!(r.status, SimStatus::Completed);
+        assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     }
 
     #[test]

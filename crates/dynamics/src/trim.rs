@@ -162,6 +162,9 @@ pub struct TrimResult {
     pub controls: Option<Controls>,
     /// Right-hand-side evaluations spent.
     pub evaluations: usize,
+    /// The quantities of the trim point outside the model's validity: the requested Mach and
+    /// altitude, and the root's α, β, elevons, rudder and δT (with a root).
+    pub outside_validity: Vec<crate::model::OutsideValidity>,
 }
 
 /// One equilibrium as the front ends print it (`equilibria` of [`TrimReport`]): degrees at the
@@ -180,7 +183,7 @@ pub struct EquilibriumReport {
 /// with angles in degrees and altitude in km (the interface units), `None` (JSON `null`) for
 /// what a status leaves undefined. Keys: `status`, `speed_m_s`, `altitude_km`, `alpha_deg`,
 /// `beta_deg`, `de_deg`, `de1_deg`, `de2_deg`, `dr_deg`, `phi`, `mach`, `dynamic_pressure_pa`,
-/// `heating_w_m2`, `residual`, `other_equilibria`, `equilibria`, `evaluations`.
+/// `heating_w_m2`, `residual`, `other_equilibria`, `equilibria`, `evaluations`, `warnings`.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TrimReport {
     /// Outcome (the contract's word).
@@ -217,6 +220,9 @@ pub struct TrimReport {
     pub equilibria: Vec<EquilibriumReport>,
     /// Right-hand-side evaluations spent.
     pub evaluations: usize,
+    /// Where the trim point leaves the model's validity (one sentence per quantity, naming
+    /// its value and the range): the model extrapolates there. Empty inside.
+    pub warnings: Vec<String>,
 }
 
 impl From<&TrimResult> for TrimReport {
@@ -249,6 +255,7 @@ impl From<&TrimResult> for TrimReport {
                 })
                 .collect(),
             evaluations: t.evaluations,
+            warnings: t.outside_validity.iter().map(|w| w.to_string()).collect(),
         }
     }
 }
@@ -596,11 +603,22 @@ pub fn trim<M: ForceModel + ?Sized>(
         }
     };
     let residual = residual.filter(|_| status != TrimStatus::NoData);
+    let mach = v / atm.speed_of_sound_m_s;
+    let outside_validity = model.validity().outside(&crate::model::ValidityPoint {
+        mach: Some(mach),
+        altitude_m: Some(altitude_m),
+        alpha_rad: root.map(|r| r.alpha_rad),
+        beta_rad: root.map(|r| r.beta_rad),
+        de1_rad: root.map(|r| r.de_rad + r.da_rad),
+        de2_rad: root.map(|r| r.de_rad - r.da_rad),
+        dr_rad: root.map(|r| r.dr_rad),
+        phi: root.map(|r| r.phi),
+    });
     Ok(TrimResult {
         status,
         speed_m_s: v,
         altitude_m,
-        mach: v / atm.speed_of_sound_m_s,
+        mach,
         dynamic_pressure_pa: 0.5 * atm.density_kg_m3 * v * v,
         heating_w_m2: veh.heating.rate_w_m2(atm.density_kg_m3, v),
         root,
@@ -610,6 +628,7 @@ pub fn trim<M: ForceModel + ?Sized>(
         state,
         controls,
         evaluations: evals,
+        outside_validity,
     })
 }
 
@@ -620,6 +639,36 @@ mod tests {
         PaperEquations, TRIM_CASES_A, TRIM_CASES_B, TRIM_CASES_B_NEG_KDE, TrimCase,
     };
     use crate::eom::VehicleOptions;
+
+    #[test]
+    fn a_trim_outside_the_validity_box_says_so() {
+        // Table 6's points 1-2 fly at 24.4 km, below Table 3's 25-35 km: the paper model
+        // trims there by extrapolating in altitude, and the report says which quantity left.
+        let m = PaperEquations::default();
+        let veh = Vehicle6Dof::from_model(&m, &VehicleOptions::default()).unwrap();
+        let opts = TrimOptions::default();
+        let p1 = trim(&veh, &m, 1788.2, 24_400.0, &opts).unwrap();
+        assert_eq!(p1.status, TrimStatus::Trimmed);
+        let names: Vec<&str> = p1.outside_validity.iter().map(|w| w.quantity).collect();
+        assert_eq!(names, ["altitude_km"]);
+        assert_eq!(
+            p1.report().warnings,
+            [
+                "altitude_km = 24.4 outside the model's validity 25 to 35: the model extrapolates here"
+            ]
+        );
+        // Inside the box: no warning. Far outside in Mach (170 m/s): the warning names the
+        // Mach number whether or not a root is found.
+        assert!(
+            trim(&veh, &m, 1810.3, 30_000.0, &opts)
+                .unwrap()
+                .outside_validity
+                .is_empty()
+        );
+        let slow = trim(&veh, &m, 170.0, 30_000.0, &opts).unwrap();
+        assert_eq!(slow.outside_validity[0].quantity, "mach");
+        assert!(slow.report().warnings[0].starts_with("mach = 0.5"));
+    }
 
     fn check(
         model: &PaperEquations,

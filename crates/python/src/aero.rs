@@ -151,7 +151,8 @@ fn aero_point<'py>(
 /// One flight condition over the surface: the dict of `ahv aero surface --json` (the point's
 /// keys as `aero_point`, `altitude_km` (default 30 without `viscous`), `cells`, `cell_data`)
 /// plus `panels`: a dict of numpy arrays, one value per panel, named as the VTU file's cell
-/// data (`cp`, `p_pa`, and with `viscous=True` `cf`, `tau_w_pa`, `heat_flux_w_m2`,
+/// data (`component`, the panel's index into `component_names`; `cp`, `p_pa`, and with
+/// `viscous=True` `cf`, `tau_w_pa`, `heat_flux_w_m2`,
 /// `t_wall_k`, `running_length_m`, `turbulent`), in the file's cell order.
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler"))]
@@ -222,7 +223,7 @@ fn aero_surface<'py>(
 /// `ahv aero sweep --rates` follow (before `fallback_panels`). Runs on the rayon pool with the
 /// GIL released; the result does not depend on the number of threads.
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4))]
+#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=(0.0,), de1_deg=(0.0,), de2_deg=(0.0,), dr_deg=(0.0,), viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
 #[allow(clippy::too_many_arguments)]
 fn aero_sweep<'py>(
     py: Python<'py>,

@@ -161,7 +161,7 @@ fn trim(
 /// `heating_max_w_m2`: the limit (`--heating-max-w-m2`).
 #[pyfunction]
 #[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new(), engine=None,
-    heating="power-law", nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5))]
+    heating="power-law", nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5), text_signature = "(model, *, speeds_m_s, altitudes_km, check=(), engine=None, heating='power-law', nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]
 fn corridor(
     py: Python<'_>,
@@ -386,7 +386,7 @@ fn input_event(
 /// simulate --monte-carlo N --json`). `q_max_pa`, `heating_max_w_m2`: the stop limits (the
 /// paper's Eqs. 49-50 by default, as `ahv simulate --q-max-pa --heating-max-w-m2`).
 #[pyfunction]
-#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5))]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5), text_signature = "(model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=(), steps=(), doublets=(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,

@@ -566,7 +566,7 @@ fn fit_terms<'py>(
 /// are free). Returns status ("solved", "infeasible", "not_converged"), coefficients (or None),
 /// active (constraint indices), max_violation, selected (terms kept), re_percent.
 #[pyfunction]
-#[pyo3(signature = (design, target, *, constraints=Vec::new(), lasso_lambda=None, unpenalized=Vec::new(), weights=None))]
+#[pyo3(signature = (design, target, *, constraints=Vec::new(), lasso_lambda=None, unpenalized=Vec::new(), weights=None), text_signature = "(design, target, *, constraints=(), lasso_lambda=None, unpenalized=(), weights=None)")]
 #[allow(clippy::too_many_arguments)]
 fn constrained_lstsq<'py>(
     py: Python<'py>,

@@ -230,3 +230,35 @@ def test_controller_errors_propagate(model):
 
     with pytest.raises(ValueError, match="boom"):
         ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=1.0, controller=bad)
+
+
+def test_leaving_the_validity_box_warns(model):
+    """Issue 26: trim, corridor, linearize and simulate say when they leave the model's box
+    (a `warnings` list in the report, a UserWarning in Python), the same words as the CLI."""
+    import warnings
+
+    # Inside Table 3's box (30 km, Mach ~6): silent.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        t = ahv.trim(model, speed_m_s=1810.3, altitude_km=30.0)
+    assert t["warnings"] == []
+    # Table 6's point 1 flies at 24.4 km, below the 25-35 km the paper fitted.
+    want = "altitude_km = 24.4 outside the model's validity 25 to 35"
+    with pytest.warns(UserWarning, match=want):
+        t = ahv.trim(model, speed_m_s=1788.2, altitude_km=24.4)
+    assert t["status"] == "trimmed" and t["warnings"][0].startswith(want)
+    cli = run_ahv("trim", "--model", model, "--speed-m-s", "1788.2", "--altitude-km", "24.4", "--json")
+    assert json.loads(cli.stdout)["warnings"] == t["warnings"]
+    assert f"warning: {t['warnings'][0]}" in cli.stderr
+    # 170 m/s (Mach ~0.57): the warning names the Mach number, beside the status.
+    with pytest.warns(UserWarning, match=r"mach = 0\.5"):
+        ahv.trim(model, speed_m_s=170.0, altitude_km=30.0)
+    with pytest.warns(UserWarning, match=want):
+        lin = ahv.linearize(model, speed_m_s=1788.2, altitude_km=24.4)
+    assert lin["trim"]["warnings"] == t["warnings"]
+    with pytest.warns(UserWarning, match=r"from t = 0 s: altitude_km = 24\."):
+        sim = ahv.simulate(model, speed_m_s=1788.2, altitude_km=24.4, duration_s=2.0)
+    assert sim["warnings"][0] == "trim: " + t["warnings"][0]
+    with pytest.warns(UserWarning, match="points inside the corridor have altitude_km outside"):
+        c = ahv.corridor(model, speeds_m_s=[1700.0, 1800.0], altitudes_km=[24.0, 26.0])
+    assert any("altitude_km" in w for w in c["warnings"])

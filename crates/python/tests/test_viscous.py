@@ -105,6 +105,13 @@ def test_surface_vtu_reads_in_meshio(tmp_path):
     # the VTU holds shortest round-trip floats).
     py = ahv.aero_surface(mach=6.0, alpha_deg=2.0, viscous=True, altitude_km=26.0)
     assert py["cells"] == n and py["cell_data"] == info["cell_data"]
+    # The component index (issue 26): integers into component_names, contiguous blocks in
+    # panel order, one block per aerodynamic component of the point report.
+    comp = np.asarray(mesh.cell_data["component"][0])
+    names = info["component_names"]
+    assert sorted(names) == sorted(info["components"]) and len(set(names)) == len(names)
+    assert np.array_equal(comp, np.round(comp)) and np.all(np.diff(comp) >= 0)
+    assert set(comp.astype(int)) == set(range(len(names)))
     for name in info["cell_data"]:
         np.testing.assert_array_equal(np.asarray(mesh.cell_data[name][0]), py["panels"][name],
                                       err_msg=name)

@@ -152,6 +152,11 @@ fn sweep_csv_thread_parity_and_sidecar() {
     assert!(side["version"].is_string());
     assert_eq!(side["axes"]["dr_deg"], serde_json::json!([-5.0, 0.0, 5.0]));
     assert!(side["geometry"]["methods"]["forebody"]["windward"].is_string());
+    // Every parameter value (issue 26): they rebuild the very vehicle the table came from.
+    let params: ahv::geometry::VehicleConfig =
+        serde_json::from_value(side["geometry"]["parameters"].clone()).unwrap();
+    let rebuilt = ahv::geometry::Vehicle::try_from(params).unwrap();
+    assert_eq!(rebuilt, ahv::geometry::Vehicle::default());
     // Only the CSV and its sidecar: no temporary files left behind.
     let names: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()

@@ -72,6 +72,30 @@ fn trim_point_1_and_point_3_status() {
     ]);
     assert_eq!(v["status"], "no_equilibrium");
     assert!(v["alpha_deg"].is_null());
+    // Inside the paper model's box (Table 3): no warning.
+    assert_eq!(v["warnings"], serde_json::json!([]));
+    // Point 1 (24.4 km) lies below Table 3's 25-35 km: the report and stderr say so, and the
+    // status stays `trimmed` (a warning, not a failure).
+    let out = ahv(&[
+        "trim",
+        "--model",
+        &m,
+        "--speed-m-s",
+        "1788.2",
+        "--altitude-km",
+        "24.4",
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let want = "altitude_km = 24.4 outside the model's validity 25 to 35";
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains(&format!("warning: {want}")),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["warnings"][0].as_str().unwrap().starts_with(want));
+    assert_eq!(v["status"], "trimmed");
     let out = ahv(&[
         "trim",
         "--model",

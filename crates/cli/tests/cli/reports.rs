@@ -359,6 +359,7 @@ fn dynamics_commands_print_the_dynamics_reports() {
         max_speed_deviation_m_s: 0.0,
         fuel_used_kg: 0.0,
         detail: None,
+        warnings: Vec::new(),
     };
     assert_same_shape(&cli, &with_keys(&res.summary(&t), &["out"]), "simulate");
 

@@ -187,9 +187,19 @@ fn surface_vtu_arrays_and_atomic_write() {
     assert!(text.starts_with("<?xml"));
     let cells = v["cells"].as_u64().unwrap();
     assert!(text.contains(&format!("NumberOfCells=\"{cells}\"")));
-    for name in ["cp", "p_pa", "cf", "tau_w_pa", "heat_flux_w_m2", "t_wall_k"] {
+    for name in [
+        "component",
+        "cp",
+        "p_pa",
+        "cf",
+        "tau_w_pa",
+        "heat_flux_w_m2",
+        "t_wall_k",
+    ] {
         assert!(text.contains(&format!("Name=\"{name}\"")), "{name}");
     }
+    let names = v["component_names"].as_array().unwrap();
+    assert!(names.len() >= 5, "body, engine, two wings, tail: {names:?}");
     assert!(v["c_drag_friction"].as_f64().unwrap() > 0.0);
     // Only the file: no temporary left behind.
     let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();

@@ -11,7 +11,7 @@ from ahv._ahv import Model, constrained_lstsq, design_matrix, fit, fit_terms, fi
 from ahv._ahv import atmosphere, corridor, linearize, simulate, trim
 from ahv import study  # noqa: E402  (design studies, pure Python on the extension)
 from ahv import labelled, lti  # noqa: E402  (numpy/xarray/pandas forms of the results)
-from ahv._wrappers import aero_sweep, engine_sweep, linearize, simulate  # noqa: E402,F811
+from ahv._wrappers import aero_sweep, corridor, engine_sweep, linearize, simulate, trim  # noqa: E402,F811
 
 __all__ = [
     "AhvError",
