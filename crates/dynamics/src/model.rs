@@ -197,27 +197,26 @@ impl Validity {
     /// The quantities of `p` outside this box, in the order of [`ValidityPoint`]'s fields
     /// (bounds included, as [`Interval::contains`]; a non-finite value counts as outside).
     pub fn outside(&self, p: &ValidityPoint) -> Vec<OutsideValidity> {
-        let deg = f64::to_degrees;
-        let km = |x: f64| x / 1000.0;
-        let id = |x: f64| x;
-        let checks: [(&'static str, Option<f64>, Interval, &dyn Fn(f64) -> f64); 8] = [
-            ("mach", p.mach, self.mach, &id),
-            ("altitude_km", p.altitude_m, self.altitude_m, &km),
-            ("alpha_deg", p.alpha_rad, self.alpha_rad, &deg),
-            ("beta_deg", p.beta_rad, self.beta_rad, &deg),
-            ("de1_deg", p.de1_rad, self.de_rad, &deg),
-            ("de2_deg", p.de2_rad, self.de_rad, &deg),
-            ("dr_deg", p.dr_rad, self.dr_rad, &deg),
-            ("phi", p.phi, self.phi, &id),
+        // (name, value, range, factor to interface units)
+        let deg = 180.0 / std::f64::consts::PI;
+        let checks = [
+            ("mach", p.mach, self.mach, 1.0),
+            ("altitude_km", p.altitude_m, self.altitude_m, 1e-3),
+            ("alpha_deg", p.alpha_rad, self.alpha_rad, deg),
+            ("beta_deg", p.beta_rad, self.beta_rad, deg),
+            ("de1_deg", p.de1_rad, self.de_rad, deg),
+            ("de2_deg", p.de2_rad, self.de_rad, deg),
+            ("dr_deg", p.dr_rad, self.dr_rad, deg),
+            ("phi", p.phi, self.phi, 1.0),
         ];
         checks
             .into_iter()
-            .filter_map(|(quantity, v, iv, to)| {
+            .filter_map(|(quantity, v, iv, k)| {
                 let v = v?;
                 (!iv.contains(v)).then(|| OutsideValidity {
                     quantity,
-                    value: to(v),
-                    range: Interval::new(to(iv.min), to(iv.max)),
+                    value: v * k,
+                    range: Interval::new(iv.min * k, iv.max * k),
                 })
             })
             .collect()

@@ -223,7 +223,7 @@ fn aero_surface<'py>(
 /// `ahv aero sweep --rates` follow (before `fallback_panels`). Runs on the rayon pool with the
 /// GIL released; the result does not depend on the number of threads.
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=(0.0,), de1_deg=(0.0,), de2_deg=(0.0,), dr_deg=(0.0,), viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
+#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=[0.0], de1_deg=[0.0], de2_deg=[0.0], dr_deg=[0.0], viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
 #[allow(clippy::too_many_arguments)]
 fn aero_sweep<'py>(
     py: Python<'py>,
