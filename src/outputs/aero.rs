@@ -20,8 +20,8 @@ pub const AXIS_NAMES: [&str; 6] = [
     "dr_deg",
 ];
 
-/// The sidecar's description of a vehicle source: its configuration file, reference values,
-/// `[aero]` section and the methods per component.
+/// The sidecar's description of a vehicle source: its configuration file, every parameter
+/// value (`parameters`), reference values, `[aero]` section and the methods per component.
 pub fn vehicle_description(
     config: Option<&Path>,
     source: &VehicleSource,
@@ -48,6 +48,9 @@ pub fn vehicle_description(
         },
         "aero": aero,
         "methods": methods,
+        // Every parameter value of the vehicle (the `[vehicle]` section as the loader
+        // resolved it, defaults filled in), so that the table traces to its vehicle.
+        "parameters": source.vehicle().config(),
     })
 }
 
