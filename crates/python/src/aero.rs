@@ -69,23 +69,83 @@ fn need_altitude<T>(viscous: bool, altitude_km: Option<T>, what: &str) -> PyResu
     }
 }
 
-/// One flight condition: a dict with the keys of `ahv aero point --json` (the inputs `mach`,
-/// `alpha_deg`, ..., `c_lift`, `c_drag`, `c_side`, `c_roll`, `c_pitch`, `c_yaw`, `c_x`, `c_y`,
-/// `c_z`, `fallback_panels`, `components`): the library's `AeroPointReport`. `vehicle`: an
-/// `ahv.Vehicle`, a configuration TOML text, a configuration file path, or `None` (default).
-/// Angles in degrees.
+/// Panel aerodynamics of a vehicle at one flight condition (as ``ahv aero point --json``).
 ///
-/// With `viscous=True` (needs `altitude_km`) the coefficients include skin friction and the
-/// dict gains the keys of `ahv aero point --viscous --json` (`altitude_km`, `c_drag_friction`,
-/// `friction`, `friction_components`, `stagnation_heat_flux_w_m2`, `max_heat_flux_w_m2`, ...);
-/// the other keywords are the CLI's flags (`boundary_layer` laminar/turbulent/transition,
-/// `wall_temperature_k` or `emissivity`, `nose_radius_m` defaulting to the vehicle's,
-/// `axisymmetric` mangler/flat-plate for bodies of revolution).
+/// The coefficients are on the vehicle's reference quantities (``Vehicle.reference()``),
+/// body and wind axes; angles in degrees. The GIL is released while the Rust code runs.
 ///
-/// With `rates=True` (the CLI's `--rates`, step `rate_step`, default `ahv::aero::rates::RATE_STEP`
-/// written as a literal so that Python shows it; a test checks they agree) the dict gains `rate_step` and the
-/// rate derivatives `c_lift_p`, `c_lift_q`, ..., `c_yaw_r` (per unit p_hat = p b/2V,
-/// q_hat = q c/2V, r_hat = r b/2V; `c_pitch_q` is C_m,q).
+/// With ``viscous=True`` (needs ``altitude_km``) the coefficients include skin friction and
+/// the dict gains the keys of ``ahv aero point --viscous --json``; the other viscous
+/// keywords are the CLI's flags (``_`` for ``-``). With ``rates=True`` (the CLI's
+/// ``--rates``) the dict gains the rate derivatives.
+///
+/// Parameters
+/// ----------
+/// vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     An ``ahv.Vehicle``, a configuration TOML text, a configuration file path, or ``None``
+///     (the default vehicle); its ``[aero]`` methods are used, as by ``ahv aero --config``.
+/// mach : float
+///     Free-stream Mach number [1].
+/// alpha_deg : float
+///     Angle of attack [deg].
+/// beta_deg : float, default 0.0
+///     Sideslip angle [deg].
+/// de1_deg, de2_deg : float, default 0.0
+///     Elevon deflections [deg].
+/// dr_deg : float, default 0.0
+///     Rudder deflection [deg].
+/// viscous : bool, default False
+///     Add skin friction and heating (the CLI's ``--viscous``); needs ``altitude_km``.
+/// altitude_km : float, optional
+///     Altitude of the free stream [km], 0 to 86 (only with ``viscous=True``).
+/// boundary_layer : {"transition", "laminar", "turbulent"}, default "transition"
+///     The boundary-layer model (``--boundary-layer``).
+/// wall_temperature_k : float, optional
+///     A fixed wall temperature [K] (default: the radiative-equilibrium wall).
+/// emissivity : float, optional
+///     Emissivity of the radiative-equilibrium wall [1] (default 0.8); not with
+///     ``wall_temperature_k``.
+/// nose_radius_m : float, optional
+///     Stagnation (nose) radius of the heating [m] (default: the vehicle's).
+/// transition_re_theta_over_mach : float, default 200.0
+///     Transition criterion Re_θ/M_e [1].
+/// axisymmetric : {"mangler", "flat-plate"}, default "mangler"
+///     The boundary layer on bodies of revolution.
+/// rates : bool, default False
+///     Add the rate derivatives (the CLI's ``--rates``).
+/// rate_step : float, default 1e-4
+///     Step of the nondimensional rates [1]; the default is
+///     ``ahv::aero::rates::RATE_STEP``, written as a literal so that Python shows it (a test
+///     checks they agree).
+///
+/// Returns
+/// -------
+/// dict
+///     The library's ``AeroPointReport``, the keys of ``ahv aero point --json``: the inputs
+///     (``mach``, ``alpha_deg``, ...), ``c_lift``, ``c_drag``, ``c_side``, ``c_roll``,
+///     ``c_pitch``, ``c_yaw`` (wind axes), ``c_x``, ``c_y``, ``c_z`` (body axes) [1],
+///     ``fallback_panels`` (panels whose method used its fallback) and ``components`` (the
+///     same per component). With ``viscous=True`` also ``altitude_km`` [km],
+///     ``c_drag_friction`` [1], ``friction``, ``friction_components``,
+///     ``stagnation_heat_flux_w_m2`` [W/m²], ``max_heat_flux_w_m2`` [W/m²], ... With
+///     ``rates=True`` also ``rate_step`` and the rate derivatives ``c_lift_p``,
+///     ``c_lift_q``, ..., ``c_yaw_r`` [1] (per unit p_hat = p b/2V, q_hat = q c/2V,
+///     r_hat = r b/2V; ``c_pitch_q`` is C_m,q).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad flight condition, axis, method or viscous keyword, naming the field, its
+///     value and the allowed range; ``viscous=True`` without ``altitude_km``, or
+///     ``altitude_km`` without ``viscous=True``.
+/// ahv.ConfigError
+///     For an invalid vehicle configuration (every problem, with field, value and range).
+///
+/// Examples
+/// --------
+/// >>> r = ahv.aero_point(mach=8.0, alpha_deg=2.0)
+/// >>> sorted(k for k in r if k.startswith("c_"))[:3]
+/// ['c_drag', 'c_lift', 'c_pitch']
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4))]
 #[allow(clippy::too_many_arguments)]
@@ -148,12 +208,62 @@ fn aero_point<'py>(
     report_to_py(py, &report)
 }
 
-/// One flight condition over the surface: the dict of `ahv aero surface --json` (the point's
-/// keys as `aero_point`, `altitude_km` (default 30 without `viscous`), `cells`, `cell_data`)
-/// plus `panels`: a dict of numpy arrays, one value per panel, named as the VTU file's cell
-/// data (`component`, the panel's index into `component_names`; `cp`, `p_pa`, and with
-/// `viscous=True` `cf`, `tau_w_pa`, `heat_flux_w_m2`,
-/// `t_wall_k`, `running_length_m`, `turbulent`), in the file's cell order.
+/// Panel aerodynamics at one flight condition over the surface (as ``ahv aero surface --json``).
+///
+/// The point's report plus one value per panel, named as the VTU file's cell data, in the
+/// file's cell order.
+///
+/// Parameters
+/// ----------
+/// vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     An ``ahv.Vehicle``, a configuration TOML text, a configuration file path, or ``None``
+///     (the default vehicle); its ``[aero]`` methods are used, as by ``ahv aero --config``.
+/// mach : float
+///     Free-stream Mach number [1].
+/// alpha_deg : float
+///     Angle of attack [deg].
+/// beta_deg : float, default 0.0
+///     Sideslip angle [deg].
+/// de1_deg, de2_deg : float, default 0.0
+///     Elevon deflections [deg].
+/// dr_deg : float, default 0.0
+///     Rudder deflection [deg].
+/// viscous : bool, default False
+///     Add skin friction and heating (the CLI's ``--viscous``); needs ``altitude_km``.
+/// altitude_km : float, optional
+///     Altitude of the free stream [km], 0 to 86 (default 30 without ``viscous``).
+/// boundary_layer : {"transition", "laminar", "turbulent"}, default "transition"
+///     The boundary-layer model (``--boundary-layer``).
+/// wall_temperature_k : float, optional
+///     A fixed wall temperature [K] (default: the radiative-equilibrium wall).
+/// emissivity : float, optional
+///     Emissivity of the radiative-equilibrium wall [1] (default 0.8); not with
+///     ``wall_temperature_k``.
+/// nose_radius_m : float, optional
+///     Stagnation (nose) radius of the heating [m] (default: the vehicle's).
+/// transition_re_theta_over_mach : float, default 200.0
+///     Transition criterion Re_θ/M_e [1].
+/// axisymmetric : {"mangler", "flat-plate"}, default "mangler"
+///     The boundary layer on bodies of revolution.
+///
+/// Returns
+/// -------
+/// dict
+///     The keys of ``ahv aero surface --json``: the point's keys as ``aero_point``,
+///     ``altitude_km`` [km] (default 30 without ``viscous``), ``cells``, ``cell_data``;
+///     plus ``panels``: a dict of numpy arrays, one value per panel, named as the VTU file's
+///     cell data: ``component`` (the panel's index into ``component_names``), ``cp`` [1],
+///     ``p_pa`` [Pa], and with ``viscous=True`` ``cf`` [1], ``tau_w_pa`` [Pa],
+///     ``heat_flux_w_m2`` [W/m²], ``t_wall_k`` [K], ``running_length_m`` [m],
+///     ``turbulent`` (0 or 1).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad flight condition, method or viscous keyword, naming the field, its value
+///     and the allowed range; ``viscous=True`` without ``altitude_km``.
+/// ahv.ConfigError
+///     For an invalid vehicle configuration (every problem, with field, value and range).
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler"))]
 #[allow(clippy::too_many_arguments)]
@@ -213,15 +323,71 @@ fn aero_surface<'py>(
     Ok(out)
 }
 
-/// A superposed tensor-grid sweep: a dict of numpy arrays named as the CSV columns of
-/// `ahv aero sweep` (`mach`, `alpha_deg`, `beta_deg`, `de1_deg`, `de2_deg`, `dr_deg`, `c_lift`,
-/// `c_drag`, `c_side`, `c_roll`, `c_pitch`, `c_yaw`, `fallback_panels`), rows in the nested
-/// order of the axes (Mach outermost). With `viscous=True` and an `altitude_km` list (the
-/// outermost axis) the columns of `ahv aero sweep --viscous`: `altitude_km` first and
-/// `c_drag_friction` after the coefficients (which include friction); the other keywords as
-/// `aero_point`. With `rates=True` the 18 rate-derivative columns `c_lift_p` ... `c_yaw_r` of
-/// `ahv aero sweep --rates` follow (before `fallback_panels`). Runs on the rayon pool with the
+/// Panel aerodynamics on a tensor grid (superposed), as ``ahv aero sweep``.
+///
+/// Rows in the nested order of the axes (Mach outermost). Runs on the rayon pool with the
 /// GIL released; the result does not depend on the number of threads.
+///
+/// Parameters
+/// ----------
+/// vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     An ``ahv.Vehicle``, a configuration TOML text, a configuration file path, or ``None``
+///     (the default vehicle); its ``[aero]`` methods are used, as by ``ahv aero --config``.
+/// mach : sequence of float
+///     Mach numbers [1].
+/// alpha_deg : sequence of float
+///     Angles of attack [deg].
+/// beta_deg : sequence of float, default (0.0,)
+///     Sideslip angles [deg].
+/// de1_deg, de2_deg : sequence of float, default (0.0,)
+///     Elevon deflections [deg].
+/// dr_deg : sequence of float, default (0.0,)
+///     Rudder deflections [deg].
+/// viscous : bool, default False
+///     Add skin friction and heating (the CLI's ``--viscous``); needs ``altitude_km``.
+/// altitude_km : sequence of float, optional
+///     Altitudes of the free stream [km], 0 to 86: the outermost axis (only with
+///     ``viscous=True``).
+/// boundary_layer : {"transition", "laminar", "turbulent"}, default "transition"
+///     The boundary-layer model (``--boundary-layer``).
+/// wall_temperature_k : float, optional
+///     A fixed wall temperature [K] (default: the radiative-equilibrium wall).
+/// emissivity : float, optional
+///     Emissivity of the radiative-equilibrium wall [1] (default 0.8); not with
+///     ``wall_temperature_k``.
+/// nose_radius_m : float, optional
+///     Stagnation (nose) radius of the heating [m] (default: the vehicle's).
+/// transition_re_theta_over_mach : float, default 200.0
+///     Transition criterion Re_θ/M_e [1].
+/// axisymmetric : {"mangler", "flat-plate"}, default "mangler"
+///     The boundary layer on bodies of revolution.
+/// rates : bool, default False
+///     Add the rate derivatives (the CLI's ``--rates``).
+/// rate_step : float, default 1e-4
+///     Step of the nondimensional rates [1]; the default is
+///     ``ahv::aero::rates::RATE_STEP``, written as a literal so that Python shows it (a test
+///     checks they agree).
+///
+/// Returns
+/// -------
+/// dict
+///     numpy arrays named as the CSV columns of ``ahv aero sweep``: ``mach`` [1],
+///     ``alpha_deg``, ``beta_deg``, ``de1_deg``, ``de2_deg``, ``dr_deg`` [deg], ``c_lift``,
+///     ``c_drag``, ``c_side``, ``c_roll``, ``c_pitch``, ``c_yaw`` [1] and
+///     ``fallback_panels`` (int). With ``viscous=True`` and an ``altitude_km`` list the
+///     columns of ``ahv aero sweep --viscous``: ``altitude_km`` [km] first and
+///     ``c_drag_friction`` [1] after the coefficients (which include friction). With
+///     ``rates=True`` the 18 rate-derivative columns ``c_lift_p`` ... ``c_yaw_r`` [1] of
+///     ``ahv aero sweep --rates`` follow (before ``fallback_panels``).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad flight condition, axis, method or viscous keyword, naming the field, its
+///     value and the allowed range; ``viscous=True`` without ``altitude_km``, or
+///     ``altitude_km`` without ``viscous=True``; an empty or non-finite axis.
+/// ahv.ConfigError
+///     For an invalid vehicle configuration (every problem, with field, value and range).
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=(0.0,), de1_deg=(0.0,), de2_deg=(0.0,), dr_deg=(0.0,), viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
 #[allow(clippy::too_many_arguments)]

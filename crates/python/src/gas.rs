@@ -18,8 +18,41 @@ fn shock_status(s: ShockStatus) -> &'static str {
     }
 }
 
-/// Oblique shock, weak root: dict with `status`, `beta_deg`, `theta_deg`, `m2`, `p2_p1`,
-/// `rho2_rho1`, `t2_t1`, `p02_p01`, `cp`.
+/// Oblique shock of a perfect gas, weak root.
+///
+/// The status is a string, never an exception: beyond the maximum deflection the shock
+/// detaches and the numbers hold the state at θ_max (the caller chooses a fallback, e.g.
+/// modified Newtonian). θ = 0 is the Mach wave (β = μ, all ratios 1, ``cp`` = 0).
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Upstream Mach number M1 [1], >= 1.
+/// theta_deg : float
+///     Flow deflection θ [deg], 0 <= θ < 90 (a negative deflection is an expansion: use
+///     ``prandtl_meyer_expand``).
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"attached"`` or ``"detached"``), ``beta_deg`` (shock angle to the
+///     upstream flow [deg]), ``theta_deg`` (deflection of the state returned: θ, or θ_max
+///     when detached [deg]), ``m2`` (downstream Mach number [1]), ``p2_p1``, ``rho2_rho1``,
+///     ``t2_t1``, ``p02_p01`` (static pressure, density, temperature and total-pressure
+///     ratios [1]) and ``cp`` (pressure coefficient behind the shock [1]).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range
+///     (M1 < 1, θ < 0 or θ >= 90 deg, non-finite input, γ <= 1).
+///
+/// Examples
+/// --------
+/// >>> round(ahv.oblique_shock(2.0, 10.0)["beta_deg"], 2)
+/// 39.31
 #[pyfunction]
 #[pyo3(signature = (mach, theta_deg, gamma = 1.4))]
 fn oblique_shock<'py>(
@@ -43,7 +76,25 @@ fn oblique_shock<'py>(
     Ok(d)
 }
 
-/// Maximum deflection for an attached oblique shock: `(theta_max_deg, beta_at_max_deg)`.
+/// Maximum deflection for an attached oblique shock (NACA 1135 Eq. 168).
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Upstream Mach number [1], >= 1.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// tuple of float
+///     ``(theta_max_deg, beta_at_max_deg)``: the largest deflection with an attached shock
+///     [deg] and the shock angle there [deg].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, gamma = 1.4))]
 fn oblique_theta_max_deg(mach: f64, gamma: f64) -> PyResult<(f64, f64)> {
@@ -51,7 +102,28 @@ fn oblique_theta_max_deg(mach: f64, gamma: f64) -> PyResult<(f64, f64)> {
     Ok((t.to_degrees(), b.to_degrees()))
 }
 
-/// Normal shock: dict with `p2_p1`, `rho2_rho1`, `t2_t1`, `m2`, `p02_p01`, `pitot_p02_p1`, `cp_max`.
+/// Normal shock of a perfect gas.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Upstream Mach number M1 [1], >= 1.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``p2_p1``, ``rho2_rho1``, ``t2_t1`` (static ratios across the shock [1]), ``m2``
+///     (downstream Mach number [1]), ``p02_p01`` (total-pressure ratio [1]),
+///     ``pitot_p02_p1`` (pitot pressure over upstream static pressure, Rayleigh pitot
+///     formula [1]) and ``cp_max`` (stagnation pressure coefficient behind the shock, the
+///     modified-Newtonian Cp_max [1]).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, gamma = 1.4))]
 fn normal_shock<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Bound<'py, PyDict>> {
@@ -70,7 +142,25 @@ fn normal_shock<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Bound<'
     Ok(d)
 }
 
-/// Isentropic ratios: dict with `t0_over_t`, `p0_over_p`, `rho0_over_rho`, `area_ratio`.
+/// Isentropic stagnation ratios and area ratio at a Mach number.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Mach number [1], >= 0.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``t0_over_t``, ``p0_over_p``, ``rho0_over_rho`` (total over static temperature,
+///     pressure and density [1]) and ``area_ratio`` (A/A* [1]; ``None`` at M = 0).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, gamma = 1.4))]
 fn isentropic_ratios<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Bound<'py, PyDict>> {
@@ -89,7 +179,27 @@ fn isentropic_ratios<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Bo
     Ok(d)
 }
 
-/// Mach number for an area ratio A/A* on `branch` (`"subsonic"` or `"supersonic"`).
+/// Mach number for an isentropic area ratio A/A*.
+///
+/// Parameters
+/// ----------
+/// area_ratio : float
+///     A/A* [1], >= 1.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+/// branch : {"supersonic", "subsonic"}, default "supersonic"
+///     Which of the two roots.
+///
+/// Returns
+/// -------
+/// float
+///     The Mach number [1] on ``branch``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range;
+///     an unknown ``branch`` names the allowed values.
 #[pyfunction]
 #[pyo3(signature = (area_ratio, gamma = 1.4, branch = "supersonic"))]
 fn mach_from_area_ratio(area_ratio: f64, gamma: f64, branch: &str) -> PyResult<f64> {
@@ -105,7 +215,24 @@ fn mach_from_area_ratio(area_ratio: f64, gamma: f64, branch: &str) -> PyResult<f
     g::isentropic::mach_from_area_ratio(area_ratio, gamma, b).map_err(gas_error)
 }
 
-/// Prandtl–Meyer angle ν(M), degrees (M ≥ 1).
+/// Prandtl–Meyer angle ν(M).
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Mach number [1], >= 1.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// float
+///     ν [deg].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, gamma = 1.4))]
 fn prandtl_meyer_nu_deg(mach: f64, gamma: f64) -> PyResult<f64> {
@@ -114,15 +241,52 @@ fn prandtl_meyer_nu_deg(mach: f64, gamma: f64) -> PyResult<f64> {
     Ok(g::prandtl_meyer::nu(mach, gamma).to_degrees())
 }
 
-/// Inverse Prandtl–Meyer: M with ν(M) = `nu_deg`; `None` at or past ν_max (vacuum).
+/// Inverse Prandtl–Meyer function: the Mach number M with ν(M) = ``nu_deg``.
+///
+/// Parameters
+/// ----------
+/// nu_deg : float
+///     Prandtl–Meyer angle ν [deg], >= 0.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// float or None
+///     M [1]; ``None`` at or past ν_max (vacuum).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (nu_deg, gamma = 1.4))]
 fn prandtl_meyer_mach(nu_deg: f64, gamma: f64) -> PyResult<Option<f64>> {
     g::prandtl_meyer::mach_from_nu(nu_deg.to_radians(), gamma).map_err(gas_error)
 }
 
-/// Prandtl–Meyer expansion by `turn_deg` ≥ 0: dict with `m2` (None at vacuum), `p2_p1`,
-/// `t2_t1`, `vacuum`.
+/// Prandtl–Meyer expansion of a supersonic flow by a turn.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Upstream Mach number [1], >= 1.
+/// turn_deg : float
+///     Turning angle away from the flow [deg], >= 0.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``m2`` (downstream Mach number [1]; ``None`` at vacuum), ``p2_p1``, ``t2_t1``
+///     (static pressure and temperature ratios [1]) and ``vacuum`` (bool: the turn reaches
+///     or passes ν_max).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, turn_deg, gamma = 1.4))]
 fn prandtl_meyer_expand<'py>(
@@ -140,8 +304,30 @@ fn prandtl_meyer_expand<'py>(
     Ok(d)
 }
 
-/// Taylor–Maccoll cone flow: dict with `status`, `cone_deg`, `shock_deg`, `cp`, `mach_surface`,
-/// `p_surface_over_p_inf`, `t_surface_over_t_inf`.
+/// Taylor–Maccoll conical flow over a cone at zero incidence.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Free-stream Mach number [1], > 1.
+/// cone_deg : float
+///     Cone half-angle [deg].
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"attached"`` or ``"detached"``), ``cone_deg`` (half-angle [deg]),
+///     ``shock_deg`` (conical shock angle [deg]), ``cp`` (surface pressure coefficient
+///     [1]), ``mach_surface`` (Mach number on the surface [1]), ``p_surface_over_p_inf``
+///     and ``t_surface_over_t_inf`` (surface over free-stream pressure and temperature
+///     [1]).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, cone_deg, gamma = 1.4))]
 fn taylor_maccoll<'py>(
@@ -162,8 +348,26 @@ fn taylor_maccoll<'py>(
     Ok(d)
 }
 
-/// Cone Cp from the per-Mach Taylor–Maccoll table for each angle in `cone_deg` (None beyond
-/// the detachment angle).
+/// Cone pressure coefficients from the per-Mach Taylor–Maccoll table.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Free-stream Mach number [1], > 1.
+/// cone_deg : sequence of float
+///     Cone half-angles [deg].
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// list of float or None
+///     Cp [1] for each angle of ``cone_deg``; ``None`` beyond the detachment angle.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, cone_deg, gamma = 1.4))]
 fn cone_table_cp(
@@ -178,8 +382,29 @@ fn cone_table_cp(
     Ok(cone_deg.iter().map(|d| t.cp(d.to_radians())).collect())
 }
 
-/// Rayleigh heat addition: dict with `status` (`"ok"`/`"choked"`), `m2`, `p2_p1`, `t2_t1`,
-/// `pt2_pt1`, `tt_choke_over_tt1`.
+/// Rayleigh flow: heat addition in a constant-area duct.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Inlet Mach number M1 [1], > 0.
+/// tt2_over_tt1 : float
+///     Total-temperature ratio of the heat addition [1].
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"ok"``, or ``"choked"`` when the heat addition exceeds the sonic
+///     limit), ``m2`` (exit Mach number [1]), ``p2_p1``, ``t2_t1``, ``pt2_pt1`` (static
+///     pressure, static temperature and total-pressure ratios [1]) and ``tt_choke_over_tt1``
+///     (the total-temperature ratio that chokes the duct [1]).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, tt2_over_tt1, gamma = 1.4))]
 fn rayleigh_heat_addition<'py>(
@@ -205,8 +430,24 @@ fn rayleigh_heat_addition<'py>(
     Ok(d)
 }
 
-/// Rayleigh star ratios: dict with `tt_over_tt_star`, `p_over_p_star`, `t_over_t_star`,
-/// `pt_over_pt_star`.
+/// Rayleigh-flow ratios to the sonic (star) state.
+///
+/// Parameters
+/// ----------
+/// mach : float
+///     Mach number [1], >= 0.
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``tt_over_tt_star``, ``p_over_p_star``, ``t_over_t_star``, ``pt_over_pt_star`` [1].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (mach, gamma = 1.4))]
 fn rayleigh_ratios<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Bound<'py, PyDict>> {
@@ -220,14 +461,43 @@ fn rayleigh_ratios<'py>(py: Python<'py>, mach: f64, gamma: f64) -> PyResult<Boun
     Ok(d)
 }
 
-/// The names of the pressure methods accepted by `pressure_coefficient`.
+/// The names of the panel pressure methods.
+///
+/// Returns
+/// -------
+/// list of str
+///     The names accepted by ``pressure_coefficient`` (and the ``[aero]`` section of a
+///     configuration).
 #[pyfunction]
 fn pressure_methods() -> Vec<&'static str> {
     Method::ALL.iter().map(|m| m.name()).collect()
 }
 
-/// Panel pressure coefficient of `method` at free-stream `mach` and impact angle `delta_deg`
-/// (> 0 windward): dict with `cp` and `fallback`.
+/// Panel pressure coefficient of one pressure method.
+///
+/// Parameters
+/// ----------
+/// method : str
+///     A name of ``pressure_methods()``.
+/// mach : float
+///     Free-stream Mach number [1].
+/// delta_deg : float
+///     Impact angle of the panel [deg], -90 to 90 (> 0 windward).
+/// gamma : float, default 1.4
+///     Ratio of specific heats [1], > 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``cp`` (pressure coefficient on the free-stream dynamic pressure [1]) and
+///     ``fallback`` (bool: the method was outside its validity, a detached shock, an
+///     expansion past ν_max, ..., and its documented fallback was used).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range;
+///     an unknown ``method`` names the allowed ones.
 #[pyfunction]
 #[pyo3(signature = (method, mach, delta_deg, gamma = 1.4))]
 fn pressure_coefficient<'py>(
@@ -255,8 +525,15 @@ fn pressure_coefficient<'py>(
     Ok(d)
 }
 
-/// The reference vectors of `ahv_gas::cases`: list of dicts with `relation`, `inputs`,
-/// `expected`, `gamma`, `rel_tol`, `source`.
+/// The reference vectors of ``ahv_gas::cases`` (the published values the gas relations are
+/// tested against).
+///
+/// Returns
+/// -------
+/// list of dict
+///     One dict per case: ``relation`` (str), ``inputs`` and ``expected`` (dicts of str to
+///     float, the unit in each name), ``gamma`` [1], ``rel_tol`` [1] and ``source`` (the
+///     reference).
 #[pyfunction]
 fn gas_cases<'py>(py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
     g::cases::all()

@@ -45,13 +45,36 @@ impl PyVehicle {
 
 #[pymethods]
 impl PyVehicle {
-    /// The default vehicle.
+    /// The default vehicle (the paper's Tables 1–2 with the documented open choices).
+    ///
+    /// Returns
+    /// -------
+    /// Vehicle
     #[staticmethod]
     fn default() -> PyResult<Self> {
         Self::from_config(ahv::config::Config::default())
     }
 
-    /// A built-in vehicle: `paper` (the default) or `winged-cone` (NASA TM-102610).
+    /// A built-in vehicle.
+    ///
+    /// Parameters
+    /// ----------
+    /// name : str
+    ///     ``"paper"`` (the default vehicle) or ``"winged-cone"`` (NASA TM-102610, aero only).
+    ///
+    /// Returns
+    /// -------
+    /// Vehicle
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     For an unknown name, listing the allowed ones.
+    ///
+    /// Examples
+    /// --------
+    /// >>> ahv.Vehicle.preset("winged-cone").has_engine
+    /// False
     #[staticmethod]
     fn preset(name: &str) -> PyResult<Self> {
         let text = ahv::config::preset_toml(name).ok_or_else(|| {
@@ -63,13 +86,32 @@ impl PyVehicle {
         Self::from_config_text(&text)
     }
 
-    /// Whether the vehicle has the scramjet (`paper`) or is aero only (component vehicles).
+    /// Whether the vehicle has the scramjet (``paper``) or is aero only (component vehicles).
     #[getter]
     fn has_engine(&self) -> bool {
         self.inner.has_engine()
     }
 
-    /// Reads and validates a configuration TOML file (`[vehicle]`, `[aero]`, `[engine]`).
+    /// Reads and validates a configuration TOML file (``[vehicle]``, ``[aero]``, ``[engine]``).
+    ///
+    /// As ``ahv --config FILE.toml`` reads it; omitted keys take their defaults.
+    ///
+    /// Parameters
+    /// ----------
+    /// path : str or os.PathLike
+    ///     The configuration file.
+    ///
+    /// Returns
+    /// -------
+    /// Vehicle
+    ///
+    /// Raises
+    /// ------
+    /// ahv.ConfigError
+    ///     For an invalid configuration: every problem, each with its field, value and allowed
+    ///     range (or a TOML syntax error).
+    /// ahv.InputError
+    ///     When the file cannot be read.
     #[staticmethod]
     fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
         let text = std::fs::read_to_string(&path).map_err(|e| {
@@ -78,14 +120,35 @@ impl PyVehicle {
         Self::from_toml_str(&text)
     }
 
-    /// Parses and validates a configuration TOML text (`[vehicle]`, `[aero]`, `[engine]`;
-    /// omitted keys take their defaults).
+    /// Parses and validates a configuration TOML text (``[vehicle]``, ``[aero]``, ``[engine]``).
+    ///
+    /// Omitted keys take their defaults.
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     The configuration, as TOML text.
+    ///
+    /// Returns
+    /// -------
+    /// Vehicle
+    ///
+    /// Raises
+    /// ------
+    /// ahv.ConfigError
+    ///     For an invalid configuration: every problem, each with its field, value and allowed
+    ///     range (or a TOML syntax error).
     #[staticmethod]
     fn from_toml_str(text: &str) -> PyResult<Self> {
         Self::from_config_text(text)
     }
 
-    /// The configuration as TOML: the `[vehicle]`, `[aero]` and `[engine]` sections.
+    /// The configuration as TOML: the ``[vehicle]``, ``[aero]`` and ``[engine]`` sections.
+    ///
+    /// Returns
+    /// -------
+    /// str
+    ///     TOML text that ``Vehicle.from_toml_str`` reads back to the same vehicle.
     fn to_toml(&self) -> String {
         self.config.to_toml_string()
     }
@@ -96,7 +159,14 @@ impl PyVehicle {
         self.inner.length_m()
     }
 
-    /// Reference quantities: `s_m2`, `c_m`, `b_m`, `moment_ref_m` (geometry frame).
+    /// Reference quantities of the aerodynamic coefficients.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     ``s_m2`` (reference area [m²]), ``c_m`` (reference chord [m]), ``b_m`` (reference
+    ///     span [m]) and ``moment_ref_m`` (moment reference point ``(x, y, z)`` in the geometry
+    ///     frame [m]).
     fn reference<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let r = self.inner.reference();
         let d = PyDict::new(py);
@@ -110,10 +180,32 @@ impl PyVehicle {
         Ok(d)
     }
 
-    /// The panel mesh at these deflections (degrees): a dict of numpy arrays `vertices` (n × 3,
-    /// m), `faces` (m × 3, vertex indices, outward winding), `normals` (m × 3, outward unit),
-    /// `areas` (m, m²), `centroids` (m × 3), `component` (m, index into `component_names`), plus
-    /// `component_names` and `component_systems` (lists of str).
+    /// The panel mesh at these control deflections.
+    ///
+    /// Parameters
+    /// ----------
+    /// de1_deg, de2_deg : float, default 0.0
+    ///     Deflections of the two elevons [deg], -90 to 90.
+    /// dr_deg : float, default 0.0
+    ///     Rudder deflection [deg], -90 to 90.
+    /// target_panels : int, optional
+    ///     Panel count to aim at, 200 to 2000000 (default: the configuration's).
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     numpy arrays ``vertices`` (n × 3 [m]), ``faces`` (m × 3, vertex indices, outward
+    ///     winding), ``normals`` (m × 3, outward unit normals [1]), ``areas`` (m, panel areas
+    ///     [m²]), ``centroids`` (m × 3 [m]), ``component`` (m, index into
+    ///     ``component_names``); ``component_names`` and ``component_systems`` (lists of str:
+    ///     ``"aerodynamic"`` or ``"propulsion"``) and ``volume_m3`` (enclosed volume of the
+    ///     sections [m³]).
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     For a deflection outside [-90, 90] deg or ``target_panels`` outside [200, 2000000],
+    ///     naming the argument and its value.
     #[pyo3(signature = (de1_deg = 0.0, de2_deg = 0.0, dr_deg = 0.0, *, target_panels = None))]
     fn mesh<'py>(
         &self,
@@ -209,7 +301,19 @@ impl PyVehicle {
         Ok(out)
     }
 
-    /// The `geometry.json` summary as a JSON string (same keys as `ahv geometry`).
+    /// The ``geometry.json`` summary as a JSON string (the same keys as ``ahv geometry``).
+    ///
+    /// Parameters
+    /// ----------
+    /// de1_deg, de2_deg : float, default 0.0
+    ///     Deflections of the two elevons [deg], -90 to 90.
+    /// dr_deg : float, default 0.0
+    ///     Rudder deflection [deg], -90 to 90.
+    ///
+    /// Returns
+    /// -------
+    /// str
+    ///     JSON text.
     #[pyo3(signature = (de1_deg = 0.0, de2_deg = 0.0, dr_deg = 0.0))]
     fn summary_json(
         &self,

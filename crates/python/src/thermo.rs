@@ -58,8 +58,26 @@ fn equilibrium_dict<'py>(py: Python<'py>, e: &Equilibrium) -> PyResult<Bound<'py
     Ok(d)
 }
 
-/// NASA-7 properties of one species at `t_k`: dict with `cp_j_mol_k`, `h_j_mol` (with the
-/// enthalpy of formation), `s0_j_mol_k` (at 1 atm), `molar_mass_kg_mol`.
+/// NASA-7 thermodynamic properties of one species.
+///
+/// Parameters
+/// ----------
+/// name : str
+///     Cantera's species name (``"N2"``, ``"O2"``, ``"H2"``, ``"H2O"``, ...).
+/// t_k : float
+///     Temperature [K], within the NASA-7 fit's range.
+///
+/// Returns
+/// -------
+/// dict
+///     ``cp_j_mol_k`` [J/(mol K)], ``h_j_mol`` (with the enthalpy of formation) [J/mol],
+///     ``s0_j_mol_k`` (at 1 atm) [J/(mol K)] and ``molar_mass_kg_mol`` [kg/mol].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range;
+///     an unknown species names the known ones.
 #[pyfunction]
 fn thermo_species<'py>(py: Python<'py>, name: &str, t_k: f64) -> PyResult<Bound<'py, PyDict>> {
     let s = species(name)?;
@@ -72,9 +90,30 @@ fn thermo_species<'py>(py: Python<'py>, name: &str, t_k: f64) -> PyResult<Bound<
     Ok(d)
 }
 
-/// Ideal-gas mixture properties (frozen) of mole numbers `moles` (`{"N2": 0.79, "O2": 0.21}`,
-/// normalised here) at `t_k`, `p_pa`: dict with `cp_j_kg_k`, `h_j_kg`, `s_j_kg_k`, `gamma`,
-/// `molar_mass_kg_mol`, `sound_speed_m_s`.
+/// Ideal-gas (frozen) mixture properties.
+///
+/// Parameters
+/// ----------
+/// moles : dict of str to float
+///     Mole numbers by Cantera's species names (``{"N2": 0.79, "O2": 0.21}``; normalised
+///     here) [mol, any scale].
+/// t_k : float
+///     Temperature [K].
+/// p_pa : float
+///     Pressure [Pa], > 0.
+///
+/// Returns
+/// -------
+/// dict
+///     ``cp_j_kg_k`` [J/(kg K)], ``h_j_kg`` [J/kg], ``s_j_kg_k`` [J/(kg K)], ``gamma`` [1],
+///     ``molar_mass_kg_mol`` [kg/mol] and ``sound_speed_m_s`` [m/s].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range
+///     (unknown species, negative or all-zero moles, temperature outside the fits,
+///     ``p_pa`` <= 0).
 #[pyfunction]
 #[pyo3(signature = (moles, *, t_k, p_pa))]
 fn thermo_mixture<'py>(
@@ -100,10 +139,36 @@ fn thermo_mixture<'py>(
     Ok(d)
 }
 
-/// Chemical equilibrium of `moles` (their elements) at `t_k`, `p_pa`, a fraction 1 − `eta_c`
-/// of the H2 frozen: dict with `status`, `t_k`, `p_pa`, `mole_fractions`,
-/// `frozen_h2_mole_fraction`, `molar_mass_kg_mol`, `h_j_kg`, `cp_frozen_j_kg_k`,
-/// `gamma_frozen`, `sound_speed_frozen_m_s`, `iterations`.
+/// Chemical equilibrium at fixed temperature and pressure.
+///
+/// The elements of ``moles`` reach equilibrium, except a fraction 1 − ``eta_c`` of the H2,
+/// which stays frozen (unburnt).
+///
+/// Parameters
+/// ----------
+/// moles : dict of str to float
+///     Mole numbers by Cantera's species names (``{"N2": 0.79, "O2": 0.21}``; normalised
+///     here) [mol, any scale].
+/// t_k : float
+///     Temperature [K].
+/// p_pa : float
+///     Pressure [Pa], > 0.
+/// eta_c : float, default 1.0
+///     Combustion efficiency [1], 0 to 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"converged"`` or ``"not_converged"``: non-convergence is a status, not
+///     an exception), ``t_k`` [K], ``p_pa`` [Pa], ``mole_fractions`` (dict of species name
+///     to mole fraction [1]), ``frozen_h2_mole_fraction`` [1], ``molar_mass_kg_mol``
+///     [kg/mol], ``h_j_kg`` [J/kg], ``cp_frozen_j_kg_k`` [J/(kg K)], ``gamma_frozen`` [1],
+///     ``sound_speed_frozen_m_s`` [m/s] and ``iterations``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (moles, *, t_k, p_pa, eta_c = 1.0))]
 fn equilibrium_tp<'py>(
@@ -120,8 +185,33 @@ fn equilibrium_tp<'py>(
     equilibrium_dict(py, &e)
 }
 
-/// Adiabatic constant-pressure flame of H2–air (21 % O2, 79 % N2) at equivalence ratio `phi`,
-/// reactants at `t_k`, `p_pa`, combustion efficiency `eta_c`: the dict of `equilibrium_tp`.
+/// Adiabatic constant-pressure flame of H2–air (21 % O2, 79 % N2).
+///
+/// Parameters
+/// ----------
+/// phi : float
+///     Equivalence ratio [1].
+/// t_k : float
+///     Temperature of the reactants [K].
+/// p_pa : float
+///     Pressure [Pa], > 0.
+/// eta_c : float, default 1.0
+///     Combustion efficiency [1], 0 to 1 (a fraction 1 − ``eta_c`` of the H2 frozen).
+///
+/// Returns
+/// -------
+/// dict
+///     The dict of ``equilibrium_tp`` for the products:
+///     ``status`` (``"converged"`` or ``"not_converged"``: non-convergence is a status, not
+///     an exception), ``t_k`` [K], ``p_pa`` [Pa], ``mole_fractions`` (dict of species name
+///     to mole fraction [1]), ``frozen_h2_mole_fraction`` [1], ``molar_mass_kg_mol``
+///     [kg/mol], ``h_j_kg`` [J/kg], ``cp_frozen_j_kg_k`` [J/(kg K)], ``gamma_frozen`` [1],
+///     ``sound_speed_frozen_m_s`` [m/s] and ``iterations``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (*, phi, t_k, p_pa, eta_c = 1.0))]
 fn h2_air_flame<'py>(
@@ -137,11 +227,39 @@ fn h2_air_flame<'py>(
     equilibrium_dict(py, &e)
 }
 
-/// Constant-area supersonic burner with equilibrium H2–air products (`ahv_gas::equilibrium::
-/// rayleigh_h2_air`): air at `air_t_k`, `air_p_pa`, `air_velocity_m_s`, H2 at `fuel_t_k` injected
-/// with zero axial momentum at `phi`, efficiency `eta_c`. Dict with `status` (`"ok"`,
-/// `"choked"`: then the sonic state), `fuel_air_ratio`, `velocity_m_s`, `density_kg_m3`,
-/// `mach_frozen`, `total_enthalpy_j_kg` and `exit` (the dict of `equilibrium_tp`).
+/// Constant-area supersonic burner with equilibrium H2–air products.
+///
+/// The library's ``ahv_gas::equilibrium::rayleigh_h2_air``: air enters at ``air_t_k``,
+/// ``air_p_pa``, ``air_velocity_m_s``; H2 at ``fuel_t_k`` is injected with zero axial
+/// momentum at equivalence ratio ``phi`` and burns with efficiency ``eta_c``.
+///
+/// Parameters
+/// ----------
+/// air_t_k : float
+///     Static temperature of the air [K].
+/// air_p_pa : float
+///     Static pressure of the air [Pa], > 0.
+/// air_velocity_m_s : float
+///     Velocity of the air [m/s] (supersonic).
+/// phi : float
+///     Equivalence ratio [1].
+/// fuel_t_k : float, default 300.0
+///     Temperature of the injected H2 [K].
+/// eta_c : float, default 1.0
+///     Combustion efficiency [1], 0 to 1.
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"ok"``, or ``"choked"``: then the values are the sonic state),
+///     ``fuel_air_ratio`` [1], ``velocity_m_s`` [m/s], ``density_kg_m3`` [kg/m³],
+///     ``mach_frozen`` [1], ``total_enthalpy_j_kg`` [J/kg] and ``exit`` (the dict of
+///     ``equilibrium_tp`` for the exit state).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input, naming the field, its value and the allowed range.
 #[pyfunction]
 #[pyo3(signature = (*, air_t_k, air_p_pa, air_velocity_m_s, phi, fuel_t_k = 300.0, eta_c = 1.0))]
 fn rayleigh_h2_air<'py>(
