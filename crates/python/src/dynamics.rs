@@ -115,7 +115,28 @@ fn level_trim(
         .map_err(dynamics_error)
 }
 
-/// US Standard Atmosphere 1976 at a geometric altitude [km] (0 to 86).
+/// US Standard Atmosphere 1976 at a geometric altitude.
+///
+/// Parameters
+/// ----------
+/// altitude_km : float
+///     Geometric altitude [km], 0 to 86.
+///
+/// Returns
+/// -------
+/// dict
+///     The keys of ``ahv atmosphere --json``: ``altitude_km`` [km], ``temperature_k`` [K],
+///     ``pressure_pa`` [Pa], ``density_kg_m3`` [kg/m³] and ``speed_of_sound_m_s`` [m/s].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an altitude that is not finite or outside 0 to 86 km.
+///
+/// Examples
+/// --------
+/// >>> ahv.atmosphere(0.0)["temperature_k"]
+/// 288.15
 #[pyfunction]
 fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
     let a = ahv::gas::atmosphere::us76(altitude_km * 1000.0)
@@ -129,9 +150,50 @@ fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
     )
 }
 
-/// Level, wings-level trim (as `ahv trim --json`) of `model`: an `ahv.Model`, the path of an
-/// `ahv-model/1` file (`str` or `os.PathLike`) or its JSON text. Undefined values (no
-/// equilibrium) are `None`.
+/// Level, wings-level trim of a model, as ``ahv trim --json``.
+///
+/// Solves for the angle of attack, elevator and throttle of steady level flight at the
+/// given speed and altitude. No equilibrium is a status, not an exception: undefined values
+/// are then ``None``. The GIL is released during the solve.
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model`` (from ``ahv.fit``, ``Model.paper`` or ``Model.load``), the path of a
+///     model file of any format (``ahv-model/1``, ``ahv-model/2``, ``ahv-table/1``; ``str``
+///     or ``os.PathLike``) or the file's JSON text.
+/// speed_m_s : float
+///     Flight speed V [m/s].
+/// altitude_km : float
+///     Geometric altitude H [km], 0 to 86.
+/// ixz_kg_m2 : float, optional
+///     Override of the product of inertia Ixz [kg m²] (default: the model's vehicle data).
+/// allow_nonphysical_inertia : bool, default False
+///     Accept an inertia tensor that violates the triangle inequalities.
+///
+/// Returns
+/// -------
+/// dict
+///     The keys of ``ahv trim --json``: ``status`` (``"trimmed"``, ``"no_equilibrium"``,
+///     ``"limit_alpha"``, ``"limit_elevator"``, ``"limit_throttle"``, ``"not_converged"``,
+///     ``"no_data"``),
+///     ``speed_m_s`` [m/s], ``altitude_km`` [km], ``alpha_deg``, ``beta_deg``, ``de_deg``,
+///     ``de1_deg``, ``de2_deg``, ``dr_deg`` [deg], ``phi`` (throttle δT [1]), ``mach`` [1],
+///     ``dynamic_pressure_pa`` [Pa], ``heating_w_m2`` [W/m²], ``residual``,
+///     ``other_equilibria``, ``equilibria``, ``evaluations`` and ``warnings`` (where the
+///     point leaves the model's validity box).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad ``model`` argument or file, a bad input (non-finite number, altitude
+///     outside 0 to 86 km, ...) or a non-physical inertia, naming the field, its value and
+///     the allowed range.
+///
+/// Notes
+/// -----
+/// ``ahv.trim(ahv.Model.paper(), speed_m_s=1788.2, altitude_km=24.4)["status"]`` is
+/// ``"trimmed"`` (the paper's cruise point).
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
 fn trim(
@@ -147,18 +209,62 @@ fn trim(
     to_py(py, &t.report())
 }
 
-/// Flight corridor of `model` (as for `trim`) on a grid: the library's `CorridorSummary` (the
-/// keys of `ahv corridor --json` without `out`: `cells`, `inside`, `constraints`, `checks` for
-/// the `check` points `(speed_m_s, altitude_km)`) plus `rows`, one `CorridorRow` per grid point
-/// (speed outermost; the trim keys, `None` where a point has no trim, plus `inside`, `violated`
-/// and `engine_operable`). `engine`: `None` (Eq. 48 is the model's Mach range), `True` (also
-/// require the default vehicle's scramjet to run at each trim) or a vehicle in any form of
-/// `aero_point` (its scramjet), as `ahv corridor --engine default|FILE`.
-/// `heating`: the model of Eq. 50's limit, as `ahv corridor --heating`: `"power-law"` (alias
-/// `"eq50"`, the default), `"sutton-graves"` or `"fay-riddell"` (at `nose_radius_m`, default
-/// 0.1 m), or `"vehicle"`: Fay–Riddell at the nose radius of `heating_vehicle` (a vehicle in
-/// any form of `aero_point`; `None`: the default vehicle), unless `nose_radius_m` is given.
-/// `heating_max_w_m2`: the limit (`--heating-max-w-m2`).
+/// Flight corridor of a model on a speed-altitude grid, as ``ahv corridor --json``.
+///
+/// Each grid point is trimmed and checked against the corridor constraints (Eqs. 44-50:
+/// trim, Mach range or engine operability, dynamic pressure, heating, ...). The GIL is
+/// released during the work.
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model`` (from ``ahv.fit``, ``Model.paper`` or ``Model.load``), the path of a
+///     model file of any format (``ahv-model/1``, ``ahv-model/2``, ``ahv-table/1``; ``str``
+///     or ``os.PathLike``) or the file's JSON text.
+/// speeds_m_s : sequence of float
+///     Grid speeds [m/s] (the outer axis of ``rows``).
+/// altitudes_km : sequence of float
+///     Grid altitudes [km], 0 to 86.
+/// check : sequence of (float, float), default ()
+///     Extra points ``(speed_m_s, altitude_km)`` [m/s, km] to report in ``checks``.
+/// engine : None, bool, ahv.Vehicle, str or os.PathLike, default None
+///     ``None`` (Eq. 48 is the model's Mach range), ``True`` (also require the default
+///     vehicle's scramjet to run at each trim) or a vehicle in any form of ``aero_point``
+///     (its scramjet), as ``ahv corridor --engine default|FILE``.
+/// heating : str, default "power-law"
+///     The model of Eq. 50's limit, as ``ahv corridor --heating``: ``"power-law"`` (alias
+///     ``"eq50"``, the default), ``"sutton-graves"`` or ``"fay-riddell"`` (at
+///     ``nose_radius_m``, default 0.1 m), or ``"vehicle"``: Fay–Riddell at the nose radius
+///     of ``heating_vehicle``, unless ``nose_radius_m`` is given.
+/// nose_radius_m : float, optional
+///     Nose radius of the stagnation heating [m], > 0.
+/// heating_vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     For ``heating="vehicle"``: a vehicle in any form of ``aero_point`` (``None``: the
+///     default vehicle).
+/// heating_max_w_m2 : float, default 7.9e5
+///     The heating limit [W/m²], > 0 (``--heating-max-w-m2``).
+///
+/// Returns
+/// -------
+/// dict
+///     The library's ``CorridorSummary`` (the keys of ``ahv corridor --json`` without
+///     ``out``: ``cells``, ``inside`` (how many grid points are inside), ``constraints``,
+///     ``checks`` for the ``check`` points: ``speed_m_s``, ``altitude_km``, ``inside``,
+///     ``violated``, ``status``) plus ``rows``, one ``CorridorRow`` per grid point (speed
+///     outermost): the trim keys (as ``trim``; ``None`` where a point has no trim) plus
+///     ``inside``, ``violated`` (the names of the constraints it breaks) and
+///     ``engine_operable``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad ``model`` argument or file, a bad input (non-finite number, altitude
+///     outside 0 to 86 km, ...) or a non-physical inertia, naming the field, its value and
+///     the allowed range.
+///     Also an unknown ``heating``, a ``nose_radius_m`` or ``heating_max_w_m2`` that is not
+///     finite and > 0.
+/// ahv.ConfigError
+///     For an ``engine`` vehicle without a scramjet or with an invalid configuration.
 #[pyfunction]
 #[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new(), engine=None,
     heating="power-law", nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5), text_signature = "(model, *, speeds_m_s, altitudes_km, check=(), engine=None, heating='power-law', nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5)")]
@@ -258,8 +364,38 @@ fn corridor(
     Ok(out.into_any().unbind())
 }
 
-/// Linearization of `model` (as for `trim`) about the level trim (as `ahv linearize --json`);
-/// `AhvError` when the point has no trim.
+/// Linearization of a model about its level trim, as ``ahv linearize --json``.
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model`` (from ``ahv.fit``, ``Model.paper`` or ``Model.load``), the path of a
+///     model file of any format (``ahv-model/1``, ``ahv-model/2``, ``ahv-table/1``; ``str``
+///     or ``os.PathLike``) or the file's JSON text.
+/// speed_m_s : float
+///     Flight speed V [m/s].
+/// altitude_km : float
+///     Geometric altitude H [km], 0 to 86.
+/// ixz_kg_m2 : float, optional
+///     Override of the product of inertia Ixz [kg m²] (default: the model's vehicle data).
+/// allow_nonphysical_inertia : bool, default False
+///     Accept an inertia tensor that violates the triangle inequalities.
+///
+/// Returns
+/// -------
+/// dict
+///     The keys of ``ahv linearize --json``: ``states``, ``inputs`` (names with their unit),
+///     ``a``, ``b`` (the state and input matrices, SI units and radians), ``eigenvalues``
+///     (``[re, im]`` pairs [1/s]), ``modes`` and ``trim`` (the dict of ``trim``).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad ``model`` argument or file, a bad input (non-finite number, altitude
+///     outside 0 to 86 km, ...) or a non-physical inertia, naming the field, its value and
+///     the allowed range.
+/// ahv.AhvError
+///     When the point has no trim (no equilibrium to linearize about).
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
 fn linearize(
@@ -365,26 +501,98 @@ fn input_event(
     })
 }
 
-/// Simulation from the level trim of `model` (an `ahv.Model`, a model file path or its JSON
-/// text); returns the library's `SimulationSummary` as a dict (the keys of `ahv simulate --json`
-/// without `out`; `samples` is the number logged) plus `history`, one dict per logged sample with
-/// the `STATE_KEYS` of `ahv.State` (the MCAP `/ahv/state` fields).
-/// `controller(t_s, state) -> {"de1_deg", "de2_deg", "dr_deg", "phi"}` (`state`: `t_s` to
-/// `yaw_deg` of those keys; missing output keys keep the trim value, non-finite ones raise
-/// `InputError`), or `None` for the built-in LQR. With `mcap_path` the MCAP log is written
-/// atomically (temporary file and rename).
+/// Simulation of a model from its level trim, as ``ahv simulate --json``.
 ///
-/// Scenarios (as `ahv simulate --altitude-step-m ...`): `altitude_step_m` and/or
-/// `speed_step_m_s` at `step_time_s` command the level cruise at the new point; the built-in LQR
-/// tracks it by reference feedforward along a 1-cosine ramp of `ramp_s` (needs
-/// `controller=None`). The summary then has `commands` (one dict per sample: `t_s`,
-/// `altitude_cmd_m`, `speed_cmd_m_s`, `altitude_ref_m`, `speed_ref_m_s`), also logged on the
-/// MCAP topic `/ahv/command`. `gusts`: vertical 1-cosine gusts `(start_s, duration_s,
-/// amplitude_m_s)` (as `ahv simulate --gust`). `monte_carlo=N` also flies N dispersed copies of
-/// the model (`seed`, `sigma_lift`, `sigma_drag`, `sigma_thrust` relative, `sigma_pitch` absolute)
-/// with the built-in controller designed on the nominal one: the key `monte_carlo` (as `ahv
-/// simulate --monte-carlo N --json`). `q_max_pa`, `heating_max_w_m2`: the stop limits (the
-/// paper's Eqs. 49-50 by default, as `ahv simulate --q-max-pa --heating-max-w-m2`).
+/// Six-degree-of-freedom flight from the trim at ``speed_m_s``, ``altitude_km``, closed by
+/// the built-in LQR, open loop or a Python controller. The GIL is released during the run,
+/// except that a Python ``controller(t_s, state) -> controls`` takes it for each call.
+///
+/// Scenarios (as ``ahv simulate --altitude-step-m ...``): ``altitude_step_m`` and/or
+/// ``speed_step_m_s`` at ``step_time_s`` command the level cruise at the new point; the
+/// built-in LQR tracks it by reference feedforward along a 1-cosine ramp of ``ramp_s``
+/// (needs ``controller=None``). ``monte_carlo=N`` also flies N dispersed copies of the
+/// model with the built-in controller designed on the nominal one (as ``ahv simulate
+/// --monte-carlo N --json``).
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model`` (from ``ahv.fit``, ``Model.paper`` or ``Model.load``), the path of a
+///     model file of any format (``ahv-model/1``, ``ahv-model/2``, ``ahv-table/1``; ``str``
+///     or ``os.PathLike``) or the file's JSON text.
+/// speed_m_s : float
+///     Flight speed V [m/s].
+/// altitude_km : float
+///     Geometric altitude H [km], 0 to 86.
+/// duration_s : float
+///     Simulated time [s].
+/// controller : None, str or callable, default None
+///     ``None`` or ``"lqr"`` (the built-in LQR), ``"none"`` (open loop at the trim
+///     controls) or ``controller(t_s, state) -> {"de1_deg", "de2_deg", "dr_deg", "phi"}``:
+///     ``state`` holds ``t_s`` to ``yaw_deg`` of the ``STATE_KEYS`` and, where the
+///     atmosphere has a value, ``alpha_deg``, ``beta_deg``, ``bank_deg``, ``mach``,
+///     ``dynamic_pressure_pa`` and ``heating_w_m2``; missing output keys keep the trim
+///     value [deg; phi 1], non-finite ones raise ``InputError``.
+/// mcap_path : str or os.PathLike, optional
+///     Write the MCAP log there, atomically (temporary file and rename).
+/// dt_s : float, default 1e-3
+///     Integration step [s].
+/// rate_hz : float, default 50.0
+///     Logging rate [Hz].
+/// altitude_step_m : float, optional
+///     Commanded altitude step [m].
+/// speed_step_m_s : float, optional
+///     Commanded speed step [m/s].
+/// step_time_s : float, default 5.0
+///     Time of the commanded step [s].
+/// ramp_s : float, default 20.0
+///     Duration of the 1-cosine reference ramp [s].
+/// gusts : sequence of (float, float, float), default ()
+///     Vertical 1-cosine gusts ``(start_s, duration_s, amplitude_m_s)`` [s, s, m/s] (as
+///     ``ahv simulate --gust``).
+/// steps, doublets : sequence of (str, float, float, float), default ()
+///     Input steps and doublets ``(channel, start_s, duration_s, amplitude)`` with the
+///     CLI's channels (``de``, ``da``, ``de1``, ``de2``, ``dr``, ``phi``) [s, s, deg; δT
+///     units (1) for ``phi``], as ``ahv simulate --step de:1:0.5:0.2``.
+/// monte_carlo : int, optional
+///     The number N of dispersed runs.
+/// seed : int, default 1
+///     Seed of the dispersions.
+/// sigma_lift, sigma_drag, sigma_thrust : float, default 0.05
+///     Relative standard deviations of the lift, drag and thrust coefficients [1].
+/// sigma_pitch : float, default 2e-4
+///     Absolute standard deviation of the pitching-moment coefficient [1].
+/// q_max_pa : float, default 9e4
+///     Stop limit on the dynamic pressure [Pa] (the paper's Eq. 49; ``--q-max-pa``).
+/// heating_max_w_m2 : float, default 7.9e5
+///     Stop limit on the heating [W/m²] (Eq. 50; ``--heating-max-w-m2``).
+///
+/// Returns
+/// -------
+/// dict
+///     The library's ``SimulationSummary``, the keys of ``ahv simulate --json`` without
+///     ``out``: ``status`` (``"completed"``, ``"ground"``, ``"non_finite"``,
+///     ``"left_model_range"``, ``"limit_exceeded"``, ``"left_atmosphere"``, ``"no_data"``,
+///     ``"not_tracked"``), ``t_end_s`` [s], ``steps``, ``samples`` (the number logged),
+///     ``max_altitude_deviation_m`` [m], ``max_speed_deviation_m_s`` [m/s],
+///     ``fuel_used_kg`` [kg], ``detail``, ``trim``, ``tracking`` and ``warnings``; plus
+///     ``history``, one dict per logged sample with the ``STATE_KEYS`` of ``ahv.State``
+///     (the MCAP ``/ahv/state`` fields, the unit in each name). With a commanded step also
+///     ``commands`` (one dict per sample: ``t_s`` [s], ``altitude_cmd_m``,
+///     ``altitude_ref_m`` [m], ``speed_cmd_m_s``, ``speed_ref_m_s`` [m/s]), also logged on
+///     the MCAP topic ``/ahv/command``; with ``monte_carlo`` the key ``monte_carlo``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad ``model`` argument or file, a bad input (non-finite number, altitude
+///     outside 0 to 86 km, ...) or a non-physical inertia, naming the field, its value and
+///     the allowed range.
+///     Also a bad controller, channel or controller output, or a commanded step or
+///     ``monte_carlo`` with a Python controller or open loop.
+/// ahv.AhvError
+///     When the point has no trim (no equilibrium to start from) or the MCAP file cannot be
+///     written.
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5), text_signature = "(model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=(), steps=(), doublets=(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]

@@ -20,9 +20,55 @@ pub(crate) fn engine_of(vehicle: Option<&Bound<'_, PyAny>>, arg: &str) -> PyResu
     })
 }
 
-/// One engine operating point: a dict with the keys of `ahv engine point --json` (the inputs,
-/// `status`, `stations`, mass flows, thrusts, Isp, the coefficient parts of Eqs. 8-13): the
-/// library's `EnginePointReport`; values a status leaves undefined are `None`.
+/// The scramjet at one operating point, as ``ahv engine point --json``.
+///
+/// The status is a word, never an exception: ``"ok"``, ``"choked"``, ``"unstarted"``,
+/// ``"no_ignition"`` or ``"out_of_range"``; values a status leaves undefined are ``None``.
+/// The GIL is released while the engine runs.
+///
+/// Parameters
+/// ----------
+/// vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     An ``ahv.Vehicle``, a configuration TOML text, a configuration file path, or ``None``
+///     (the default vehicle); its ``[engine]`` model is used.
+/// mach : float
+///     Free-stream Mach number [1].
+/// alpha_deg : float, default 0.0
+///     Angle of attack [deg].
+/// beta_deg : float, default 0.0
+///     Sideslip angle [deg].
+/// altitude_km : float
+///     Geometric altitude [km], 0 to 86 (US Standard Atmosphere 1976).
+/// phi : float
+///     Fuel equivalence ratio (the throttle δT) [1], >= 0.
+///
+/// Returns
+/// -------
+/// dict
+///     The library's ``EnginePointReport``, the keys of ``ahv engine point --json``: the
+///     inputs, ``status``, ``mode`` (``"scram"``/``"ram"`` for a dual-mode engine),
+///     ``unstart_reason``, ``stations`` (one dict per station: ``name``, ``x_m`` [m],
+///     ``mach``, ``p_pa`` [Pa], ``t_k`` [K], ``pt_pa`` [Pa], ``tt_k`` [K],
+///     ``velocity_m_s`` [m/s], ``density_kg_m3`` [kg/m³], ``area_m2`` [m²],
+///     ``mass_flow_kg_s`` [kg/s], ``stream_thrust_n`` [N]), ``dynamic_pressure_pa`` [Pa],
+///     the mass flows ``air_mass_flow_kg_s``, ``fuel_flow_kg_s`` [kg/s], ``phi_choke`` [1],
+///     the thrusts ``thrust_uninstalled_n``, ``thrust_afterbody_n``, ``thrust_n`` [N],
+///     ``isp_s`` [s] and the coefficient parts of Eqs. 8-13 (``c_thrust_c``, ``c_thrust_n``,
+///     ``c_lift_e``, ``c_drag_e``, ``c_pitch_e`` [1]).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input (Mach, angle, altitude outside 0 to 86 km, phi), naming the field,
+///     its value and the allowed range.
+/// ahv.ConfigError
+///     For an invalid engine configuration, or a vehicle without an engine (a vehicle from
+///     ``[[vehicle.components]]``, such as the winged-cone preset, is aero only).
+///
+/// Examples
+/// --------
+/// >>> ahv.engine_point(mach=8.0, altitude_km=26.0, phi=0.5)["status"]
+/// 'ok'
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg=0.0, beta_deg=0.0, altitude_km, phi))]
 fn engine_point<'py>(
@@ -63,12 +109,50 @@ fn masked<'py>(
         .call((data.into_pyarray(py),), Some(&kwargs))
 }
 
-/// A tensor-grid sweep (rows nested mach, alpha, beta, altitude, phi; mach outermost) as a dict
-/// of columns with the CSV header of `ahv engine sweep`, in its order. The inputs and
-/// `dynamic_pressure_pa` are numpy float64 arrays; every column a status can leave without a
-/// value (`c_thrust_c` ... `phi_choke`) is a `numpy.ma.MaskedArray`, masked where the CSV cell
-/// is empty (never NaN); `status` (a list of str) says why. The coefficients and thrusts are
-/// masked exactly on the rows whose status is not "ok"; `isp_s` also where phi = 0.
+/// The scramjet on a tensor grid, as ``ahv engine sweep``.
+///
+/// Rows nested mach, alpha, beta, altitude, phi (mach outermost). The GIL is released while
+/// the engine runs.
+///
+/// Parameters
+/// ----------
+/// vehicle : ahv.Vehicle, str, os.PathLike or None, default None
+///     An ``ahv.Vehicle``, a configuration TOML text, a configuration file path, or ``None``
+///     (the default vehicle); its ``[engine]`` model is used.
+/// mach : sequence of float
+///     Free-stream Mach numbers [1].
+/// alpha_deg : sequence of float
+///     Angles of attack [deg].
+/// beta_deg : sequence of float
+///     Sideslip angles [deg].
+/// altitude_km : sequence of float
+///     Geometric altitudes [km], 0 to 86.
+/// phi : sequence of float
+///     Fuel equivalence ratios (throttle δT) [1], >= 0.
+///
+/// Returns
+/// -------
+/// dict
+///     The columns with the CSV header of ``ahv engine sweep``, in its order. The inputs
+///     (``mach`` [1], ``alpha_deg``, ``beta_deg`` [deg], ``altitude_km`` [km], ``phi``
+///     [1]) and ``dynamic_pressure_pa`` [Pa] are numpy float64 arrays; every column a status
+///     can leave without a value (``c_thrust_c``, ``c_thrust_n``, ``c_lift_e``,
+///     ``c_drag_e``, ``c_pitch_e`` [1], ``fuel_flow_kg_s`` [kg/s],
+///     ``thrust_uninstalled_n``, ``thrust_afterbody_n``, ``thrust_n`` [N], ``isp_s`` [s],
+///     ``air_mass_flow_kg_s`` [kg/s], ``phi_choke`` [1]) is a ``numpy.ma.MaskedArray``,
+///     masked where the CSV cell is empty (never NaN); ``status`` (a list of str) says why,
+///     and ``mode`` (a list of str or ``None``) is the dual-mode engine's mode. The
+///     coefficients and thrusts are masked exactly on the rows whose status is not "ok";
+///     ``isp_s`` also where phi = 0.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad input (Mach, angle, altitude outside 0 to 86 km, phi), naming the field,
+///     its value and the allowed range.
+/// ahv.ConfigError
+///     For an invalid engine configuration, or a vehicle without an engine (a vehicle from
+///     ``[[vehicle.components]]``, such as the winged-cone preset, is aero only).
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg, altitude_km, phi))]
 fn engine_sweep<'py>(

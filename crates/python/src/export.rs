@@ -14,12 +14,39 @@ fn export_error(e: ahv::export::Error) -> PyErr {
     }
 }
 
-/// Writes a JSBSim root folder for `model` (an `ahv.Model`, a model file path or its JSON text;
-/// ahv-model/1 or ahv-model/2) into `out`, as `ahv export jsbsim` does: the aircraft `name`,
-/// its planet and, with `speed_m_s` and `altitude_km` (both or neither), the initial state at
-/// `ahv trim`'s solution and a script. Returns the report of `ahv export jsbsim --json`
-/// (`root_dir`, `aircraft`, `aircraft_file`, `init`, `init_file`, `planet`, `script`,
-/// `properties`, `trim`, `files`). A table model is an `InputError`.
+/// Writes a JSBSim root folder for a model, as ``ahv export jsbsim`` does.
+///
+/// The folder holds the aircraft ``name``, its planet and, with ``speed_m_s`` and
+/// ``altitude_km`` (both or neither), the initial state at ``ahv trim``'s solution and a
+/// script.
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model``, a model file path or its JSON text (ahv-model/1 or ahv-model/2).
+/// out : str or os.PathLike
+///     The JSBSim root folder to write into.
+/// name : str, default "ahv_model"
+///     The aircraft's name (its folder and file names).
+/// speed_m_s : float, optional
+///     Speed of the trim point of the initial state [m/s].
+/// altitude_km : float, optional
+///     Altitude of the trim point of the initial state [km].
+///
+/// Returns
+/// -------
+/// dict
+///     The report of ``ahv export jsbsim --json``: ``root_dir``, ``aircraft``,
+///     ``aircraft_file``, ``init``, ``init_file``, ``planet``, ``script``, ``properties``,
+///     ``trim`` and ``files``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a table model (ahv-table/1), only one of ``speed_m_s`` and ``altitude_km``, or
+///     another bad input.
+/// ahv.AhvError
+///     When the files cannot be written.
 #[pyfunction]
 #[pyo3(signature = (model, out, *, name="ahv_model", speed_m_s=None, altitude_km=None))]
 fn export_jsbsim<'py>(
@@ -47,8 +74,30 @@ fn export_jsbsim<'py>(
     Ok(report_to_py(py, &r)?.into_any())
 }
 
-/// Writes `NAME.h` and `NAME.c` for `model` into `out`, as `ahv export c` does; returns
-/// `{"header", "source", "name"}`. A table model is an `InputError`.
+/// Writes ``NAME.h`` and ``NAME.c`` for a model into a folder, as ``ahv export c`` does.
+///
+/// Parameters
+/// ----------
+/// model : ahv.Model, str or os.PathLike
+///     An ``ahv.Model``, a model file path or its JSON text (ahv-model/1 or ahv-model/2).
+/// out : str or os.PathLike
+///     The folder to write into.
+/// name : str, default "ahv_model"
+///     ``NAME``: the file names and the symbol prefix (``NAME_inputs``,
+///     ``NAME_coefficients``, ``NAME_eval``).
+///
+/// Returns
+/// -------
+/// dict
+///     ``{"header", "source", "name"}``: the paths ``OUT/NAME.h`` and ``OUT/NAME.c`` and
+///     the symbol prefix.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a table model (ahv-table/1) or another bad input.
+/// ahv.AhvError
+///     When the files cannot be written.
 #[pyfunction]
 #[pyo3(signature = (model, out, *, name="ahv_model"))]
 fn export_c<'py>(
