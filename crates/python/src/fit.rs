@@ -197,9 +197,13 @@ fn lstsq_dict<'py>(
     Ok(d)
 }
 
-/// A model of any format: `ahv-model/1` (vehicle data, the twelve coefficients of Eqs. 2-13,
-/// validity), `ahv-model/2` (one expression per coefficient, with its environment) or
-/// `ahv-table/1` (the databases interpolated).
+/// A control-oriented model of any format.
+///
+/// ``ahv-model/1`` (vehicle data, the twelve coefficients of Eqs. 2-13, validity),
+/// ``ahv-model/2`` (one expression per coefficient, with its environment) or
+/// ``ahv-table/1`` (the databases interpolated). Make one with ``Model.paper``,
+/// ``Model.load``, ``Model.from_json`` or ``ahv.fit``; the dynamics functions (``trim``,
+/// ``corridor``, ``linearize``, ``simulate``, the exports) take it as their ``model``.
 #[pyclass(name = "Model", module = "ahv._ahv", frozen)]
 pub(crate) struct PyModel {
     inner: AnyModel,
@@ -223,8 +227,35 @@ impl PyModel {
 
 #[pymethods]
 impl PyModel {
-    /// The paper's published model; keyword arguments are reading switches
-    /// (e.g. `Model.paper(c_de_alpha_phi=-0.0063557, c_le="ocr")`).
+    /// The paper's published model (ahv-model/1).
+    ///
+    /// Parameters
+    /// ----------
+    /// **readings : str or float
+    ///     Reading switches: the alternative readings of the paper's printed coefficients
+    ///     (e.g. ``Model.paper(c_de_alpha_phi=-0.0063557, c_le="ocr")``).
+    ///
+    /// Returns
+    /// -------
+    /// Model
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     For an unknown reading or a bad value, naming it.
+    ///
+    /// Warns
+    /// -----
+    /// RuntimeWarning
+    ///     For each warning attached to the model.
+    ///
+    /// Examples
+    /// --------
+    /// >>> m = ahv.Model.paper()
+    /// >>> m.format
+    /// 'ahv-model/1'
+    /// >>> ahv.trim(m, speed_m_s=1788.2, altitude_km=24.4)["status"]
+    /// 'trimmed'
     #[staticmethod]
     #[pyo3(signature = (**readings))]
     fn paper(readings: Option<&Bound<'_, PyDict>>) -> PyResult<PyModel> {
@@ -243,8 +274,22 @@ impl PyModel {
         })
     }
 
-    /// Loads a model file of any format (`ahv-model/1`, `ahv-model/2`, `ahv-table/1`: the
-    /// file's `format` tag decides).
+    /// Loads a model file of any format.
+    ///
+    /// Parameters
+    /// ----------
+    /// path : str or os.PathLike
+    ///     The model file: ``ahv-model/1``, ``ahv-model/2`` or ``ahv-table/1`` (the file's
+    ///     ``format`` tag decides).
+    ///
+    /// Returns
+    /// -------
+    /// Model
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     When the file cannot be read or is not a valid model (naming the field).
     #[staticmethod]
     fn load(path: PathBuf) -> PyResult<PyModel> {
         Ok(PyModel {
@@ -253,6 +298,20 @@ impl PyModel {
     }
 
     /// Parses a model of any format from JSON text.
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     The model file's JSON text (``ahv-model/1``, ``ahv-model/2`` or ``ahv-table/1``).
+    ///
+    /// Returns
+    /// -------
+    /// Model
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     When the text is not a valid model (naming the field).
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<PyModel> {
         Ok(PyModel {
@@ -266,18 +325,39 @@ impl PyModel {
         self.inner.format()
     }
 
-    /// Saves the model file (atomically).
+    /// Saves the model file (atomically: a temporary file and a rename).
+    ///
+    /// Parameters
+    /// ----------
+    /// path : str or os.PathLike
+    ///     The file to write.
+    ///
+    /// Raises
+    /// ------
+    /// ahv.AhvError
+    ///     When the file cannot be written.
     fn save(&self, path: PathBuf) -> PyResult<()> {
         ahv::io::atomic_write(&path, self.inner.to_json_string().as_bytes())
             .map_err(|e| crate::errors::AhvError::new_err(e.to_string()))
     }
 
     /// The model file as JSON text.
+    ///
+    /// Returns
+    /// -------
+    /// str
+    ///     The text that ``Model.from_json`` reads back (and ``Model.save`` writes).
     fn to_json(&self) -> String {
         self.inner.to_json_string()
     }
 
-    /// The model file as a dict (format, source, vehicle, validity, coefficients, ...).
+    /// The model file as a dict.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     The model file's JSON document (``format``, ``source``, ``vehicle``, ``validity``,
+    ///     ``coefficients``, ...).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let v: serde_json::Value =
             serde_json::from_str(&self.inner.to_json_string()).map_err(|e| input(e.to_string()))?;
@@ -285,7 +365,7 @@ impl PyModel {
     }
 
     /// Where the model comes from ("paper", "fit", a table's database files; an ahv-model/2
-    /// file's `name`).
+    /// file's ``name``).
     #[getter]
     fn source(&self) -> String {
         self.inner.source().to_string()
@@ -300,15 +380,54 @@ impl PyModel {
             .unwrap_or_default()
     }
 
-    /// Vehicle data (s_m2, c_m, b_m, mass_kg, ix_kg_m2, ...).
+    /// Vehicle data: ``s_m2`` [m²], ``c_m`` [m], ``b_m`` [m], ``mass_kg`` [kg], ``ix_kg_m2``
+    /// [kg m²], ...
     #[getter]
     fn vehicle<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let v = serde_json::to_value(self.inner.vehicle()).map_err(|e| input(e.to_string()))?;
         json_to_py(py, &v)
     }
 
-    /// Evaluates every coefficient and the totals (c_lift, c_drag, c_pitch, c_thrust) at one
-    /// point; angles in degrees, altitude in km, phi = dT.
+    /// Evaluates every coefficient and the totals at one point (as ``ahv model eval --json``).
+    ///
+    /// Defined for ahv-model/1 models.
+    ///
+    /// Parameters
+    /// ----------
+    /// mach : float
+    ///     Mach number [1].
+    /// alpha_deg : float
+    ///     Angle of attack [deg].
+    /// altitude_km : float
+    ///     Geometric altitude [km].
+    /// beta_deg : float, default 0.0
+    ///     Sideslip angle [deg].
+    /// de1_deg, de2_deg : float, default 0.0
+    ///     Elevon deflections [deg].
+    /// dr_deg : float, default 0.0
+    ///     Rudder deflection [deg].
+    /// phi : float, default 0.0
+    ///     Throttle δT (fuel equivalence ratio) [1].
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     The twelve coefficients of Eqs. 2-13 (``c_lift_a``, ``c_drag_a``, ``c_side``,
+    ///     ``c_roll``, ``c_pitch_a``, ``c_yaw``, ``c_thrust_c``, ``c_thrust_n``, ``c_lift_e``,
+    ///     ``c_drag_e``, ``c_pitch_e``, ``fuel_flow``), the totals ``c_lift``, ``c_drag``,
+    ///     ``c_pitch``, ``c_thrust`` [1] and ``outside_validity`` (the names of the inputs
+    ///     outside the model's validity ranges).
+    ///
+    /// Raises
+    /// ------
+    /// ahv.InputError
+    ///     For a model of another format, or a bad input (naming it).
+    ///
+    /// Examples
+    /// --------
+    /// >>> r = ahv.Model.paper().eval(mach=8.0, alpha_deg=2.0, altitude_km=26.0)
+    /// >>> sorted(r)[:2]
+    /// ['c_drag', 'c_drag_a']
     #[pyo3(signature = (*, mach, alpha_deg, altitude_km, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, phi=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn eval<'py>(
@@ -346,10 +465,49 @@ impl PyModel {
     }
 }
 
-/// The twelve fits of Eqs. 2-13 on an aero and an engine table (dicts of numpy columns named as
-/// the CSV columns of `ahv aero sweep` / `ahv engine sweep`, e.g. their results; engine rows
-/// with status "ok" only). A masked column with a masked cell on a kept row is left out, as
-/// `ahv fit` leaves out a CSV column with an empty cell.
+/// The twelve fits of Eqs. 2-13 on an aero and an engine table, as ``ahv fit``.
+///
+/// A column with a masked cell (a ``numpy.ma.MaskedArray``) on a kept row is left out, as
+/// ``ahv fit`` leaves out a CSV column with an empty cell; so is a column of words (e.g. the
+/// engine sweep's ``mode``). The GIL is released during the fits.
+///
+/// Parameters
+/// ----------
+/// aero_table : dict of str to array-like
+///     An aero table: numpy columns named as the CSV columns of ``ahv aero sweep`` (e.g. an
+///     ``aero_sweep`` result).
+/// engine_table : dict of str to array-like
+///     An engine table: columns named as those of ``ahv engine sweep`` (e.g. an
+///     ``engine_sweep`` result); the rows with status "ok" only are used.
+/// folds : int, default 5
+///     Folds of the cross-validation (``cv_re_percent``).
+/// fits_toml : str, optional
+///     A fit set as TOML text (the terms of each coefficient; default: the built-in set).
+/// search : bool, default False
+///     Search each coefficient's structure, as ``ahv fit --search`` (not with
+///     ``fits_toml``).
+/// max_terms : int, default 12
+///     Most terms per coefficient of the search.
+/// degree : int, default 3
+///     Highest polynomial degree of the search's candidate library.
+///
+/// Returns
+/// -------
+/// Model
+///     The fitted ahv-model/1 model.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For bad input (columns, terms, values, a fit-set TOML, ``search`` with
+///     ``fits_toml``), naming the column or field.
+/// ahv.AhvError
+///     When a fit fails otherwise.
+///
+/// Warns
+/// -----
+/// RuntimeWarning
+///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
 #[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
 #[allow(clippy::too_many_arguments)]
@@ -423,9 +581,49 @@ fn fit_tables<'py>(
     ))
 }
 
-/// [`fit`] and its report: `(model, report)`, the report a dict with the keys of
-/// `ahv fit --json` (`re_percent`, `cv_re_percent` per coefficient, `rows` of the two tables,
-/// `warnings`; with `search`, `search`): the library's `FitReport`.
+/// The twelve fits of ``fit`` and their report.
+///
+/// Parameters
+/// ----------
+/// aero_table : dict of str to array-like
+///     An aero table: numpy columns named as the CSV columns of ``ahv aero sweep`` (e.g. an
+///     ``aero_sweep`` result).
+/// engine_table : dict of str to array-like
+///     An engine table: columns named as those of ``ahv engine sweep`` (e.g. an
+///     ``engine_sweep`` result); the rows with status "ok" only are used.
+/// folds : int, default 5
+///     Folds of the cross-validation (``cv_re_percent``).
+/// fits_toml : str, optional
+///     A fit set as TOML text (the terms of each coefficient; default: the built-in set).
+/// search : bool, default False
+///     Search each coefficient's structure, as ``ahv fit --search`` (not with
+///     ``fits_toml``).
+/// max_terms : int, default 12
+///     Most terms per coefficient of the search.
+/// degree : int, default 3
+///     Highest polynomial degree of the search's candidate library.
+///
+/// Returns
+/// -------
+/// model : Model
+///     The fitted ahv-model/1 model.
+/// report : dict
+///     The library's ``FitReport``, the keys of ``ahv fit --json``: ``re_percent`` and
+///     ``cv_re_percent`` per coefficient [%] (Eq. 1), ``rows`` of the two tables,
+///     ``warnings``, ``rate_terms``, ``validation``; with ``search``, ``search``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For bad input (columns, terms, values, a fit-set TOML, ``search`` with
+///     ``fits_toml``), naming the column or field.
+/// ahv.AhvError
+///     When a fit fails otherwise.
+///
+/// Warns
+/// -----
+/// RuntimeWarning
+///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
 #[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
 #[allow(clippy::too_many_arguments)]
@@ -443,8 +641,31 @@ fn fit_with_report<'py>(
     fit_tables(py, aero_table, engine_table, folds, fits_toml, search)
 }
 
-/// The candidate library of one coefficient in the structure search (`ahv fit --search`): term
-/// texts over the table columns, in library order.
+/// The candidate library of one coefficient in the structure search (``ahv fit --search``).
+///
+/// Parameters
+/// ----------
+/// aero_table : dict of str to array-like
+///     An aero table: numpy columns named as the CSV columns of ``ahv aero sweep`` (e.g. an
+///     ``aero_sweep`` result).
+/// engine_table : dict of str to array-like
+///     An engine table: columns named as those of ``ahv engine sweep`` (e.g. an
+///     ``engine_sweep`` result); the rows with status "ok" only are used.
+/// coefficient : str
+///     One of the twelve coefficient names (``c_lift_a``, ``c_drag_a``, ...).
+/// degree : int, default 3
+///     Highest polynomial degree of the candidates.
+///
+/// Returns
+/// -------
+/// list of str
+///     Term texts over the table columns, in library order.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an unknown coefficient (listing the allowed ones), a bad ``degree`` or bad
+///     tables.
 #[pyfunction]
 #[pyo3(signature = (aero_table, engine_table, coefficient, *, degree=3))]
 fn search_library(
@@ -471,10 +692,31 @@ fn search_library(
     Ok(ahv::fit::search::library(coefficient, &aero, &engine, &so))
 }
 
-/// Orthogonal matching pursuit (the selection of the structure search, Gram form) on a design
-/// matrix used as given (pass unit-norm columns to compare with
-/// `sklearn.linear_model.orthogonal_mp`): the path as a list of `(support, coefficients)`, one
-/// per step, at most `n_nonzero_coefs` steps.
+/// Orthogonal matching pursuit on a design matrix (the selection of the structure search,
+/// Gram form).
+///
+/// The design matrix is used as given: pass unit-norm columns to compare with
+/// ``sklearn.linear_model.orthogonal_mp``.
+///
+/// Parameters
+/// ----------
+/// design : numpy.ndarray of float, shape (rows, terms)
+///     The design matrix, used as given.
+/// target : array-like of float, shape (rows,)
+///     The target column (a masked cell is an ``InputError``).
+/// n_nonzero_coefs : int
+///     Most steps (terms selected).
+///
+/// Returns
+/// -------
+/// list of (list of int, list of float)
+///     The path, one ``(support, coefficients)`` per step, at most ``n_nonzero_coefs``
+///     steps.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For mismatched shapes or non-finite values.
 #[pyfunction]
 fn omp<'py>(
     py: Python<'py>,
@@ -493,9 +735,40 @@ fn omp<'py>(
         .collect())
 }
 
-/// Weighted least squares on a design matrix (QR; minimum norm with a RuntimeWarning when
-/// rank-deficient). Returns coefficients, rank, singular_values, condition_number, warnings,
-/// rows, re_percent (Eq. 1), max_abs_error, r2, cv_re_percent, predicted.
+/// Weighted least squares on a design matrix (QR).
+///
+/// Minimum norm, with a ``RuntimeWarning``, when the matrix is rank-deficient.
+///
+/// Parameters
+/// ----------
+/// design : numpy.ndarray of float, shape (rows, terms)
+///     The design matrix, used as given.
+/// target : array-like of float, shape (rows,)
+///     The target column (a masked cell is an ``InputError``).
+/// weights : array-like of float, optional
+///     Row weights (default: 1 for every row).
+/// folds : int, default 0
+///     Folds of the cross-validation (0: none).
+/// rcond : float, optional
+///     Relative cutoff of the singular values for the rank.
+///
+/// Returns
+/// -------
+/// dict
+///     ``coefficients`` (numpy array), ``rank``, ``singular_values``,
+///     ``condition_number``, ``warnings``, ``rows``, ``re_percent`` [%] (Eq. 1),
+///     ``max_abs_error`` (in the target's unit), ``r2`` [1], ``cv_re_percent`` [%] and
+///     ``predicted`` (numpy array).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For mismatched shapes, masked or non-finite values, bad weights or folds.
+///
+/// Warns
+/// -----
+/// RuntimeWarning
+///     For each warning of the fit (rank deficiency, ...).
 #[pyfunction]
 #[pyo3(signature = (design, target, *, weights=None, folds=0, rcond=None))]
 fn lstsq<'py>(
@@ -521,7 +794,23 @@ fn lstsq<'py>(
     lstsq_dict(py, &fit, None)
 }
 
-/// The design matrix of `terms` over a dict of columns (rows x terms).
+/// The design matrix of terms over a dict of columns.
+///
+/// Parameters
+/// ----------
+/// data : dict of str to array-like
+///     The columns.
+/// terms : str
+///     Comma-separated terms over the column names (as ``ahv fit --terms``).
+///
+/// Returns
+/// -------
+/// numpy.ndarray of float, shape (rows, terms)
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an unknown column or a bad term, naming it.
 #[pyfunction]
 fn design_matrix<'py>(
     py: Python<'py>,
@@ -535,8 +824,37 @@ fn design_matrix<'py>(
     Ok(arr.into_any())
 }
 
-/// The generic fit of `ahv fit --data --target --terms`: column `target` of a dict of columns on
-/// comma-separated `terms`.
+/// The generic fit of ``ahv fit --data --target --terms``.
+///
+/// Column ``target`` of a dict of columns on comma-separated ``terms``.
+///
+/// Parameters
+/// ----------
+/// data : dict of str to array-like
+///     The columns.
+/// target : str
+///     The name of the target column.
+/// terms : str
+///     Comma-separated terms over the column names.
+/// weights : array-like of float, optional
+///     Row weights (default: 1 for every row).
+/// folds : int, default 0
+///     Folds of the cross-validation (0: none).
+///
+/// Returns
+/// -------
+/// dict
+///     The keys of ``ahv fit --data ... --json``: those of ``lstsq`` plus ``terms``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an unknown column, a bad term or bad values, naming it.
+///
+/// Warns
+/// -----
+/// RuntimeWarning
+///     For each warning of the fit.
 #[pyfunction]
 #[pyo3(signature = (data, target, terms, *, weights=None, folds=0))]
 fn fit_terms<'py>(
@@ -561,10 +879,36 @@ fn fit_terms<'py>(
     lstsq_dict(py, &fit, Some(list.texts()))
 }
 
-/// Least squares with linear constraints `(row, kind, rhs)` (kind "eq", "le" or "ge") and an
-/// optional L1 penalty `lasso_lambda` (on column-scaled coefficients; `unpenalized` term indices
-/// are free). Returns status ("solved", "infeasible", "not_converged"), coefficients (or None),
-/// active (constraint indices), max_violation, selected (terms kept), re_percent.
+/// Least squares with linear constraints and an optional L1 penalty.
+///
+/// Parameters
+/// ----------
+/// design : numpy.ndarray of float, shape (rows, terms)
+///     The design matrix, used as given.
+/// target : array-like of float, shape (rows,)
+///     The target column (a masked cell is an ``InputError``).
+/// constraints : sequence of (sequence of float, str, float), default ()
+///     Linear constraints ``(row, kind, rhs)``: ``row · x`` ``kind`` ``rhs`` with kind
+///     ``"eq"``, ``"le"`` or ``"ge"``.
+/// lasso_lambda : float, optional
+///     L1 penalty weight (on column-scaled coefficients).
+/// unpenalized : sequence of int, default ()
+///     Term indices free of the penalty.
+/// weights : array-like of float, optional
+///     Row weights (default: 1 for every row).
+///
+/// Returns
+/// -------
+/// dict
+///     ``status`` (``"solved"``, ``"infeasible"``, ``"not_converged"``), ``coefficients``
+///     (numpy array, or ``None``), ``active`` (constraint indices), ``max_violation``,
+///     ``selected`` (terms kept) and ``re_percent`` [%].
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an unknown constraint kind (naming the constraint), mismatched shapes or bad
+///     values.
 #[pyfunction]
 #[pyo3(signature = (design, target, *, constraints=Vec::new(), lasso_lambda=None, unpenalized=Vec::new(), weights=None), text_signature = "(design, target, *, constraints=(), lasso_lambda=None, unpenalized=(), weights=None)")]
 #[allow(clippy::too_many_arguments)]

@@ -8,9 +8,13 @@ use pyo3::types::PyDict;
 use crate::errors::config_error;
 use ahv::geometry::{Deflections, Vehicle as RsVehicle, summary::GeometrySummary};
 
-/// A validated vehicle (the paper's Tables 1–2 plus the documented open choices by default):
-/// the whole configuration file, `[vehicle]` with its `[aero]` methods and `[engine]` model, as
-/// `ahv --config FILE.toml` reads it.
+/// A validated vehicle configuration.
+///
+/// The whole configuration file, ``[vehicle]`` with its ``[aero]`` methods and ``[engine]``
+/// model, as ``ahv --config FILE.toml`` reads it (by default the paper's Tables 1–2 plus
+/// the documented open choices). Make one with ``Vehicle.default``, ``Vehicle.preset``,
+/// ``Vehicle.from_toml`` or ``Vehicle.from_toml_str``; the aero and engine functions take
+/// it as their ``vehicle``. Lengths in m, areas in m², angles in degrees.
 #[pyclass(name = "Vehicle", module = "ahv._ahv", frozen)]
 pub(crate) struct PyVehicle {
     inner: RsVehicle,
