@@ -46,9 +46,25 @@ _SUFFIX_UNITS = [
 
 
 def units_of(name: str) -> str:
-    """The unit of a column from its name's suffix (``alpha_deg`` → ``deg``,
-    ``thrust_n`` → ``N``, ``isp_s`` → ``s``); ``1`` for the dimensionless (``mach``, ``phi``,
-    coefficients, counts)."""
+    """The unit of a column from its name's suffix.
+
+    Parameters
+    ----------
+    name : str
+        A column name (``alpha_deg``, ``thrust_n``, ``isp_s``, ...).
+
+    Returns
+    -------
+    str
+        The unit (``alpha_deg`` → ``deg``, ``thrust_n`` → ``N``, ``isp_s`` → ``s``,
+        ``heat_flux_w_m2`` → ``W/m^2``); ``1`` for the dimensionless (``mach``, ``phi``,
+        coefficients, counts).
+
+    Examples
+    --------
+    >>> ahv.labelled.units_of("alpha_deg")
+    'deg'
+    """
     for suffix, unit in _SUFFIX_UNITS:
         if name.endswith(suffix):
             return unit
@@ -183,8 +199,18 @@ def to_dataset(
 
 
 def to_pandas(table: dict[str, Any]) -> Any:
-    """A table of flat columns (a sweep's dict, a study's rows) as a ``pandas.DataFrame``, one
-    row per table row; masked cells are missing (NaN for numbers, ``None`` for words).
+    """A table of flat columns (a sweep's dict, a study's rows) as a ``pandas.DataFrame``.
+
+    Parameters
+    ----------
+    table : dict of str to array-like
+        The columns (numpy arrays, masked arrays or lists; ``status`` and ``mode`` words).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per table row, the columns under their names (units in the names); masked
+        cells are missing (NaN for numbers, ``None`` for words).
 
     Raises
     ------

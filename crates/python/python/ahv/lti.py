@@ -52,7 +52,12 @@ class Linearization(dict):  # type: ignore[type-arg]
     """The linear model δẋ = A δx + B δu, δy = C δx + D δu about a level trim.
 
     A ``dict`` with the keys of ``ahv linearize --json`` (``states``, ``inputs``, ``a``, ``b``,
-    ``eigenvalues`` as ``[re, im]`` pairs, ``modes``, ``trim``) and these attributes:
+    ``eigenvalues`` as ``[re, im]`` pairs, ``modes``, ``trim``) and these attributes.
+
+    Parameters
+    ----------
+    report : dict
+        The report of ``ahv linearize --json`` (the extension's ``linearize`` result).
 
     Attributes
     ----------
@@ -91,8 +96,13 @@ class Linearization(dict):  # type: ignore[type-arg]
         self.units = {**STATE_UNITS, **INPUT_UNITS, **_EXTRA_OUTPUTS}
 
     def to_control(self) -> Any:
-        """The model as a ``control.StateSpace`` (python-control, ``pip install ahv[control]``),
-        with the state, input and output names.
+        """The model as a ``control.StateSpace`` (python-control, ``pip install ahv[control]``).
+
+        Returns
+        -------
+        control.StateSpace
+            ``A``, ``B``, ``C``, ``D`` (SI units and radians, continuous time) with the
+            state, input and output names (``v_m_s``, ``de1_rad``, ``altitude_m``, ...).
 
         Raises
         ------
@@ -111,7 +121,14 @@ class Linearization(dict):  # type: ignore[type-arg]
         )
 
     def to_scipy(self) -> Any:
-        """The model as a ``scipy.signal.StateSpace`` (continuous time)."""
+        """The model as a ``scipy.signal.StateSpace`` (continuous time).
+
+        Returns
+        -------
+        scipy.signal.StateSpace
+            ``A``, ``B``, ``C``, ``D`` in SI units and radians (the names in ``states``,
+            ``inputs``, ``outputs``).
+        """
         from scipy import signal
 
         return signal.StateSpace(self.A, self.B, self.C, self.D)
@@ -131,6 +148,12 @@ def _unit(name: str) -> str:
 class Simulation(dict):  # type: ignore[type-arg]
     """A simulation: the summary of ``ahv simulate --json`` (``status``, ``t_end_s``,
     ``tracking``, ...; ``history`` one dict per logged sample) with numpy arrays.
+
+    Parameters
+    ----------
+    summary : dict
+        The summary of ``ahv simulate --json`` with ``history`` (the extension's
+        ``simulate`` result).
 
     Attributes
     ----------
@@ -163,8 +186,19 @@ class Simulation(dict):  # type: ignore[type-arg]
             raise AttributeError(name) from None
 
     def to_dataset(self) -> Any:
-        """The time histories as an ``xarray.Dataset`` over ``t_s`` (``units`` attributes; the
-        summary's scalars as attributes). Needs xarray (``pip install ahv[xarray]``)."""
+        """The time histories as an ``xarray.Dataset`` over ``t_s``.
+
+        Returns
+        -------
+        xarray.Dataset
+            One variable per logged field with its ``units`` attribute (from the name's
+            suffix), the coordinate ``t_s`` [s]; the summary's scalars as attributes.
+
+        Raises
+        ------
+        ImportError
+            Without xarray (``pip install ahv[xarray]``).
+        """
         try:
             import xarray as xr
         except ImportError as e:
@@ -178,7 +212,18 @@ class Simulation(dict):  # type: ignore[type-arg]
         return xr.Dataset(data, coords={"t_s": ("t_s", self.t, {"units": "s"})}, attrs=attrs)
 
     def to_pandas(self) -> Any:
-        """The time histories as a ``pandas.DataFrame`` indexed by ``t_s``. Needs pandas."""
+        """The time histories as a ``pandas.DataFrame`` indexed by ``t_s``.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One column per logged field (units in the names), the index ``t_s`` [s].
+
+        Raises
+        ------
+        ImportError
+            Without pandas (``pip install ahv[pandas]``).
+        """
         try:
             import pandas as pd
         except ImportError as e:

@@ -38,12 +38,43 @@ __all__ = ["DesignComponent", "input_name"]
 
 
 def input_name(path: str) -> str:
-    """The OpenMDAO name of a configuration path (``.`` → ``:``)."""
+    """The OpenMDAO name of a configuration path.
+
+    Parameters
+    ----------
+    path : str
+        A configuration path (``vehicle.wing.span_m``).
+
+    Returns
+    -------
+    str
+        The path with ``:`` for ``.`` (``vehicle:wing:span_m``).
+    """
     return path.replace(".", ":")
 
 
 class DesignComponent(om.ExplicitComponent):  # type: ignore[misc]
-    """The study's parameters in, its numeric metrics out, partials by central differences."""
+    """The study's parameters in, its numeric metrics out, partials by central differences.
+
+    Parameters
+    ----------
+    study : str or os.PathLike
+        The study file (TOML).
+    metrics : list of str, optional
+        The metric columns to output (default: the numeric ones with a value at the base
+        design).
+    step : float, default 0.05
+        The central-difference step, a fraction of each parameter's range [1].
+
+    Raises
+    ------
+    ahv.InputError
+        In ``setup``, for a bad study file or ``metrics`` that are not numeric metric
+        columns.
+    openmdao.api.AnalysisError
+        In ``compute`` / ``compute_partials``, when the design failed or one of the
+        ``metrics`` (or a derivative) has no value there.
+    """
 
     def initialize(self) -> None:
         self.options.declare("study", types=(str, os.PathLike), desc="study file (TOML)")

@@ -91,6 +91,11 @@ def aero_curves(
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     cols = _columns(sweep)
     fixed = dict(at or {})
@@ -129,6 +134,11 @@ def engine(
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     cols = _columns(sweep)
     fixed = dict(at or {})
@@ -153,6 +163,11 @@ def corridor(report: dict[str, Any]) -> Any:
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     rows = report["rows"]
     v = np.array([r["speed_m_s"] for r in rows], dtype=float)
@@ -194,6 +209,11 @@ def time_history(
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     from ahv.lti import Simulation
 
@@ -227,6 +247,11 @@ def scatter_matrix(table: Any, parameters: Sequence[str], metrics: Sequence[str]
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     cols = _columns(table)
     ok = np.array([str(s) == "ok" for s in cols["status"]]) if "status" in cols else None
@@ -262,6 +287,11 @@ def pareto(table: Any, x: str, y: str, *, senses: tuple[str, str] = ("maximize",
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ImportError
+        Without matplotlib (``pip install ahv[plot]``).
     """
     cols = _columns(table)
     px = np.asarray(cols[x], dtype=float)

@@ -84,13 +84,39 @@ def run(
 ) -> dict[str, Any]:
     """Runs the study file ``path`` into the folder ``out`` (resuming a run found there).
 
-    ``client``: ``None`` (in-process) or a ``dask.distributed.Client`` (one task per missing
-    chunk). ``threads``: the threads of each chunk's pool, 1 to 1024 (``None``: in-process,
-    every core, as ``ahv study`` without ``--threads``; on Dask, the threads of the workers in
-    the process that runs the chunk); the bytes do not depend on it. Returns the paths of
-    ``designs.csv`` and ``study.json`` and how many chunks there are and how many were reused.
-    Raises ``ahv.InputError`` for a bad ``threads``, a bad study file (every
-    problem: field, value, allowed range) or a folder holding another study's chunks.
+    The same folder and bytes as ``ahv study --study PATH --out DIR``: ``designs.csv``,
+    ``study.json`` and ``chunks/`` (one JSON document per chunk, and ``plan.json``). A rerun
+    on the same folder reuses every finished chunk of the same study.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The study file (TOML; its base configuration file is relative to its folder).
+    out : str or os.PathLike
+        The output folder (created if missing).
+    client : dask.distributed.Client, optional
+        ``None`` (in-process) or a Dask client (one task per missing chunk).
+    threads : int, optional
+        The threads of each chunk's pool, 1 to 1024 (``None``: in-process, every core, as
+        ``ahv study`` without ``--threads``; on Dask, the threads of the workers in the
+        process that runs the chunk); the bytes do not depend on it.
+
+    Returns
+    -------
+    dict
+        ``designs_csv`` and ``study_json`` (the paths of the two files, str), ``chunks``
+        (how many chunks there are) and ``chunks_resumed`` (how many were reused).
+
+    Raises
+    ------
+    ahv.InputError
+        For a bad ``threads``, a bad study file (every problem: field, value, allowed
+        range), an ``out`` that is not a folder or a folder holding another study's chunks.
+
+    Examples
+    --------
+    >>> r = ahv.study.run("study.toml", out="study_out")  # doctest: +SKIP
+    >>> ahv.study.table("study_out").shape  # doctest: +SKIP
     """
     if threads is not None and (
         isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024
@@ -180,6 +206,18 @@ def table(out: "str | os.PathLike[str]") -> Any:
     ----------
     out : str or os.PathLike
         The study's output folder (or the path of its ``designs.csv``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per design; the units are in the column names (``_m``, ``_deg``, ...).
+
+    Raises
+    ------
+    ImportError
+        Without pandas (``pip install ahv[pandas]``).
+    FileNotFoundError
+        When the folder has no ``designs.csv``.
     """
     pd = _pandas()
     p = Path(out)
@@ -224,6 +262,13 @@ def sensitivity(
         ``step`` (the step in the parameter's unit), ``derivative`` at that step (NaN where a
         perturbed design has no value), ``finest_derivative`` and ``relative_change`` (the
         convergence figure between the two finest steps).
+
+    Raises
+    ------
+    ahv.InputError
+        For a bad study file, a ``design`` out of range, a bad ``threads`` or bad steps.
+    ImportError
+        Without pandas (``pip install ahv[pandas]``).
     """
     import json
 
@@ -257,7 +302,18 @@ def sensitivity(
 
 
 def raise_if_bad_threads(threads: Any) -> None:
-    """``InputError`` unless ``threads`` is an integer 1 to 1024."""
+    """Checks a ``threads`` argument.
+
+    Parameters
+    ----------
+    threads : int
+        The thread count to check.
+
+    Raises
+    ------
+    ahv.InputError
+        Unless ``threads`` is an integer 1 to 1024 (naming the value and the range).
+    """
     if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024:
         raise InputError(f"threads: {threads!r} (allowed: an integer 1 to 1024, or None)")
 
@@ -287,6 +343,12 @@ def optimize(
         ``base_feasible``, ``stop``, ``history``), plus ``history_frame``: the search history
         as a ``pandas.DataFrame`` (``poll``, one column per parameter path, ``objective``,
         ``feasible``) when pandas is installed.
+
+    Raises
+    ------
+    ahv.InputError
+        For a bad study file, a study without an ``[optimize]`` section, a bad ``threads``
+        or an ``out`` that is not a folder.
     """
     import json
 
