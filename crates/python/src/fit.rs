@@ -692,10 +692,9 @@ fn search_library(
     Ok(ahv::fit::search::library(coefficient, &aero, &engine, &so))
 }
 
-/// Orthogonal matching pursuit on a design matrix (the selection of the structure search,
-/// Gram form).
+/// Orthogonal matching pursuit on a design matrix.
 ///
-/// The design matrix is used as given: pass unit-norm columns to compare with
+/// The selection of the structure search, Gram form. The design matrix is used as given: pass unit-norm columns to compare with
 /// ``sklearn.linear_model.orthogonal_mp``.
 ///
 /// Parameters

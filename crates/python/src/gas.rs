@@ -525,8 +525,9 @@ fn pressure_coefficient<'py>(
     Ok(d)
 }
 
-/// The reference vectors of ``ahv_gas::cases`` (the published values the gas relations are
-/// tested against).
+/// The reference vectors of ``ahv_gas::cases``.
+///
+/// The published values the gas relations are tested against.
 ///
 /// Returns
 /// -------

@@ -138,8 +138,10 @@ def to_dataset(
     source: str = "",
     vehicle: Any = "unknown",
 ) -> Any:
-    """A table of flat columns (an ``aero_sweep``/``engine_sweep`` result, or any dict of
-    columns over a tensor grid) as an ``xarray.Dataset``.
+    """A table of flat columns as an ``xarray.Dataset``.
+
+    The table: an ``aero_sweep``/``engine_sweep`` result, or any dict of columns over a
+    tensor grid.
 
     Parameters
     ----------

@@ -73,8 +73,9 @@ def aero_curves(
     by: str = "mach",
     at: Optional[dict[str, float]] = None,
 ) -> Any:
-    """Aerodynamic coefficients against α, one curve per Mach number, as the paper's
-    Figs. 3–4.
+    """Aerodynamic coefficients against α, one curve per Mach number (Figs. 3–4).
+
+    As the paper's Figs. 3–4, one panel per coefficient.
 
     Parameters
     ----------
@@ -117,8 +118,9 @@ def engine(
     by: str = "phi",
     at: Optional[dict[str, float]] = None,
 ) -> Any:
-    """An engine quantity against Mach, one curve per δT, as the paper's Fig. 6 (rows whose
-    status is not ``ok`` have no value and leave gaps).
+    """An engine quantity against Mach, one curve per δT (Fig. 6).
+
+    As the paper's Fig. 6; rows whose status is not ``ok`` have no value and leave gaps.
 
     Parameters
     ----------
@@ -152,8 +154,10 @@ def engine(
 
 
 def corridor(report: dict[str, Any]) -> Any:
-    """The flight corridor (Eqs. 44–50) as a filled region in speed [m/s] and altitude [km],
-    as the paper's Fig. 7: the grid cells inside filled, the others empty.
+    """The flight corridor (Eqs. 44–50) as a filled region in speed and altitude (Fig. 7).
+
+    As the paper's Fig. 7, speed [m/s] against altitude [km]: the grid cells inside
+    filled, the others empty.
 
     Parameters
     ----------
@@ -196,8 +200,10 @@ def time_history(
     *,
     fields: Sequence[str] = ("altitude_m", "speed_m_s", "alpha_deg", "q_deg_s", "de1_deg", "phi"),
 ) -> Any:
-    """A simulation's time histories, one panel per field; a commanded step's command
-    (``altitude_cmd_m``, ``speed_cmd_m_s``) dashed on its panel.
+    """A simulation's time histories, one panel per field.
+
+    A commanded step's command (``altitude_cmd_m``, ``speed_cmd_m_s``) is dashed on its
+    panel.
 
     Parameters
     ----------
@@ -234,7 +240,9 @@ def time_history(
 
 
 def scatter_matrix(table: Any, parameters: Sequence[str], metrics: Sequence[str]) -> Any:
-    """One panel per metric (row) and parameter (column), one marker per design that ran, as
+    """Every metric of a study table against every parameter.
+
+    One panel per metric (row) and parameter (column), one marker per design that ran, as
     ``ahv study``'s ``scatter_matrix.svg``.
 
     Parameters
@@ -272,8 +280,10 @@ def scatter_matrix(table: Any, parameters: Sequence[str], metrics: Sequence[str]
 
 
 def pareto(table: Any, x: str, y: str, *, senses: tuple[str, str] = ("maximize", "maximize")) -> Any:
-    """Two metrics of a study table, every design a marker, the non-dominated designs (the
-    library's ``pareto_front``, as ``ahv study``'s Pareto plots) joined by a line.
+    """Two metrics of a study table with their Pareto front.
+
+    Every design a marker, the non-dominated designs (the library's ``pareto_front``, as
+    ``ahv study``'s Pareto plots) joined by a line.
 
     Parameters
     ----------

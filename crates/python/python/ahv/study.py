@@ -197,10 +197,11 @@ def _pandas() -> Any:
 
 
 def table(out: "str | os.PathLike[str]") -> Any:
-    """The table ``designs.csv`` of a study run (by :func:`run` or ``ahv study``) as a
-    ``pandas.DataFrame``: one row per design, the parameters under their configuration paths,
-    every metric column (numbers as float, an empty cell as NaN beside its status column) and
-    the status words as strings.
+    """The table ``designs.csv`` of a study run as a ``pandas.DataFrame``.
+
+    The run of :func:`run` or ``ahv study``: one row per design, the parameters under their
+    configuration paths, every metric column (numbers as float, an empty cell as NaN beside
+    its status column) and the status words as strings.
 
     Parameters
     ----------
@@ -238,9 +239,10 @@ def sensitivity(
     steps: "tuple[float, ...] | list[float]" = (0.1, 0.05, 0.025),
     threads: Optional[int] = None,
 ) -> Any:
-    """Central-difference sensitivities of the study's metrics to its parameters, as
-    ``ahv study sensitivity``: the same library call (``Study::sensitivities``), one pipeline
-    run per perturbed design at the study's fidelity.
+    """Central-difference sensitivities of the study's metrics to its parameters.
+
+    As ``ahv study sensitivity``: the same library call (``Study::sensitivities``), one
+    pipeline run per perturbed design at the study's fidelity.
 
     Parameters
     ----------
@@ -324,8 +326,9 @@ def optimize(
     out: "Optional[str | os.PathLike[str]]" = None,
     threads: Optional[int] = None,
 ) -> dict[str, Any]:
-    """The compass search of the study's ``[optimize]`` section, as ``ahv study optimize``
-    (the same library call, ``Study::optimize``).
+    """The compass search of the study's ``[optimize]`` section, as ``ahv study optimize``.
+
+    The same library call (``Study::optimize``) and, with ``out``, the same files.
 
     Parameters
     ----------
