@@ -694,8 +694,8 @@ fn search_library(
 
 /// Orthogonal matching pursuit on a design matrix.
 ///
-/// The selection of the structure search, Gram form. The design matrix is used as given: pass unit-norm columns to compare with
-/// ``sklearn.linear_model.orthogonal_mp``.
+/// The selection of the structure search, Gram form. The design matrix is used as given:
+/// pass unit-norm columns to compare with ``sklearn.linear_model.orthogonal_mp``.
 ///
 /// Parameters
 /// ----------

@@ -47,8 +47,24 @@ fn pool(threads: i64) -> PyResult<Arc<rayon::ThreadPool>> {
     Ok(p)
 }
 
-/// Reads and validates a study file (a base configuration file relative to the study file's
-/// folder); returns its plan (JSON text) and its number of chunks.
+/// Reads and validates a study file; returns its plan and its number of chunks.
+///
+/// Parameters
+/// ----------
+/// path : str or os.PathLike
+///     The study file (TOML; a base configuration file relative to the study file's folder).
+///
+/// Returns
+/// -------
+/// plan_json : str
+///     The plan (JSON text: the resolved base configuration and every design).
+/// chunks : int
+///     The number of chunks.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     When the file cannot be read or is invalid (every problem: field, value, range).
 #[pyfunction]
 fn _study_plan(path: std::path::PathBuf) -> PyResult<(String, usize)> {
     let text = std::fs::read_to_string(&path)
@@ -63,9 +79,26 @@ fn _study_plan(path: std::path::PathBuf) -> PyResult<(String, usize)> {
     Ok((s.plan_json() + "\n", n))
 }
 
-/// Runs chunk `chunk` of the study `plan` (its designs in parallel, the GIL released) on a pool
-/// of `threads` threads (`None`: the global pool, every core); returns the chunk's JSON
-/// document, the same bytes for any thread count.
+/// Runs one chunk of a study (its designs in parallel, the GIL released).
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// chunk : int
+///     The chunk's index.
+/// threads : int, optional
+///     Threads of the pool, 1 to 1024 (``None``: the global pool, every core).
+///
+/// Returns
+/// -------
+/// str
+///     The chunk's JSON document, the same bytes for any thread count.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 #[pyo3(signature = (plan_json, chunk, threads=None))]
 fn _study_run_chunk(
@@ -84,19 +117,65 @@ fn _study_run_chunk(
     .map_err(study_error)
 }
 
-/// Whether `text` is chunk `chunk` of the study `plan` (a finished chunk a rerun may reuse).
+/// Whether a text is the given chunk of the study (a finished chunk a rerun may reuse).
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// chunk : int
+///     The chunk's index.
+/// text : str
+///     The candidate chunk document.
+///
+/// Returns
+/// -------
+/// bool
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 fn _study_chunk_ok(plan_json: &str, chunk: usize, text: &str) -> PyResult<bool> {
     Ok(plan(plan_json)?.read_chunk(chunk, text).is_ok())
 }
 
-/// The file name of chunk `chunk` inside the output folder's `chunks/`.
+/// The file name of a chunk inside the output folder's ``chunks/``.
+///
+/// Parameters
+/// ----------
+/// chunk : int
+///     The chunk's index.
+///
+/// Returns
+/// -------
+/// str
 #[pyfunction]
 fn _study_chunk_file_name(chunk: usize) -> String {
     Study::chunk_file_name(chunk)
 }
 
-/// `designs.csv` and `study.json` (text) from every chunk's document, in chunk order.
+/// Renders ``designs.csv`` and ``study.json`` from every chunk's document, in chunk order.
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// chunks : list of str
+///     Every chunk's JSON document, in chunk order.
+///
+/// Returns
+/// -------
+/// designs_csv : str
+///     The text of ``designs.csv``.
+/// study_json : str
+///     The text of ``study.json``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 fn _study_outputs(plan_json: &str, chunks: Vec<String>) -> PyResult<(String, String)> {
     let s = plan(plan_json)?;
@@ -111,14 +190,45 @@ fn _study_outputs(plan_json: &str, chunks: Vec<String>) -> PyResult<(String, Str
 }
 
 /// The base configuration's own values of the study's parameters.
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+///
+/// Returns
+/// -------
+/// list of float
+///     One value per parameter, in its configuration unit.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 fn _study_base_values(plan_json: &str) -> PyResult<Vec<f64>> {
     Ok(plan(plan_json)?.base_values())
 }
 
-/// Evaluates one design at the parameter values `values` (the GIL released): JSON text with
-/// `status`, `error`, `numbers` (every numeric metric column: a number or null) and `words`
-/// (the status columns).
+/// Evaluates one design at given parameter values (the GIL released).
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// values : list of float
+///     One finite value per parameter, in its configuration unit.
+///
+/// Returns
+/// -------
+/// str
+///     JSON text with ``status``, ``error``, ``numbers`` (every numeric metric column: a
+///     number or null) and ``words`` (the status columns).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 fn _study_evaluate(py: Python<'_>, plan_json: &str, values: Vec<f64>) -> PyResult<String> {
     let s = plan(plan_json)?;
@@ -147,8 +257,30 @@ fn _study_evaluate(py: Python<'_>, plan_json: &str, values: Vec<f64>) -> PyResul
     .to_string())
 }
 
-/// Sensitivities (JSON text, as `ahv study sensitivity`) of `metrics` to every parameter at
-/// `values`, with the step fractions `fractions` (the GIL released).
+/// Central-difference sensitivities of metrics to every parameter, as ``ahv study sensitivity``.
+///
+/// The GIL is released.
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// values : list of float
+///     The design: one value per parameter.
+/// metrics : list of str
+///     Metric columns.
+/// fractions : list of float
+///     Step fractions of each parameter's range, at least one, each in (0, 0.5].
+///
+/// Returns
+/// -------
+/// str
+///     JSON text, as ``ahv study sensitivity``.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For a bad plan or argument (naming the value and the allowed range).
 #[pyfunction]
 fn _study_sensitivities(
     py: Python<'_>,
@@ -172,9 +304,28 @@ fn _study_sensitivities(
     serde_json::to_string(&r).map_err(|e| InputError::new_err(e.to_string()))
 }
 
-/// The compass search of the study's `[optimize]` section (as `ahv study optimize`, the GIL
-/// released, on a pool of `threads`, `None`: every core): `(optimize.json text, optimize.md
-/// text)`, the same bytes as the CLI's files. `InputError` without an `[optimize]` section.
+/// The compass search of the study's ``[optimize]`` section, as ``ahv study optimize``.
+///
+/// The GIL is released.
+///
+/// Parameters
+/// ----------
+/// plan_json : str
+///     The study's plan (JSON text from ``_study_plan``).
+/// threads : int, optional
+///     Threads of the pool, 1 to 1024 (``None``: the global pool, every core).
+///
+/// Returns
+/// -------
+/// optimize_json : str
+///     The text of ``optimize.json`` (the CLI's bytes).
+/// optimize_md : str
+///     The text of ``optimize.md`` (the CLI's bytes).
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     Without an ``[optimize]`` section, or for a bad plan or ``threads``.
 #[pyfunction]
 #[pyo3(signature = (plan_json, threads=None))]
 fn _study_optimize(
@@ -196,8 +347,26 @@ fn _study_optimize(
     Ok((json + "\n", s.optimize_report(&r)))
 }
 
-/// The non-dominated points of `points` (x, y) under `senses` ("maximize"/"minimize" each):
-/// their indices in increasing x, as the study's `pareto_*.svg` (the library's `pareto_front`).
+/// The non-dominated points of a set of (x, y) points (the library's ``pareto_front``).
+///
+/// As the study's ``pareto_*.svg``.
+///
+/// Parameters
+/// ----------
+/// points : list of (float, float)
+///     The points (x, y).
+/// senses : (str, str)
+///     ``"maximize"`` or ``"minimize"`` for x and for y.
+///
+/// Returns
+/// -------
+/// list of int
+///     The indices of the non-dominated points, in increasing x.
+///
+/// Raises
+/// ------
+/// ahv.InputError
+///     For an unknown sense.
 #[pyfunction]
 fn _pareto_front(points: Vec<(f64, f64)>, senses: (String, String)) -> PyResult<Vec<usize>> {
     use ahv::study::optimize::Sense;
