@@ -212,8 +212,7 @@ fn trim(
 /// Flight corridor of a model on a speed-altitude grid, as ``ahv corridor --json``.
 ///
 /// Each grid point is trimmed and checked against the corridor constraints (Eqs. 44-50:
-/// trim, Mach range or engine operability, dynamic pressure, heating, ...). The GIL is
-/// released during the work.
+/// trim, Mach range or engine operability, dynamic pressure, heating, ...).
 ///
 /// Parameters
 /// ----------
@@ -265,6 +264,11 @@ fn trim(
 ///     finite and > 0.
 /// ahv.ConfigError
 ///     For an ``engine`` vehicle without a scramjet or with an invalid configuration.
+///
+/// Notes
+/// -----
+/// The GIL is released during the work. The ``heating`` model also gives the trim keys'
+/// ``heating_w_m2`` of ``rows``.
 #[pyfunction]
 #[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new(), engine=None,
     heating="power-law", nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5), text_signature = "(model, *, speeds_m_s, altitudes_km, check=(), engine=None, heating='power-law', nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5)")]
@@ -396,6 +400,12 @@ fn corridor(
 ///     the allowed range.
 /// ahv.AhvError
 ///     When the point has no trim (no equilibrium to linearize about).
+///
+/// Notes
+/// -----
+/// The matrices are in SI units and radians, the convention of ``scipy.signal`` and
+/// python-control (the rest of the interface is in degrees); states and inputs are
+/// deviations from the trim. The GIL is released during the work.
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
 fn linearize(
@@ -504,8 +514,7 @@ fn input_event(
 /// Simulation of a model from its level trim, as ``ahv simulate --json``.
 ///
 /// Six-degree-of-freedom flight from the trim at ``speed_m_s``, ``altitude_km``, closed by
-/// the built-in LQR, open loop or a Python controller. The GIL is released during the run,
-/// except that a Python ``controller(t_s, state) -> controls`` takes it for each call.
+/// the built-in LQR, open loop or a Python controller.
 ///
 /// Scenarios (as ``ahv simulate --altitude-step-m ...``): ``altitude_step_m`` and/or
 /// ``speed_step_m_s`` at ``step_time_s`` command the level cruise at the new point; the
@@ -593,6 +602,12 @@ fn input_event(
 /// ahv.AhvError
 ///     When the point has no trim (no equilibrium to start from) or the MCAP file cannot be
 ///     written.
+///
+/// Notes
+/// -----
+/// The GIL is released during the run, except that a Python
+/// ``controller(t_s, state) -> controls`` takes it for each call; an exception raised by
+/// the controller ends the run and is raised (no sample of the run is returned).
 #[pyfunction]
 #[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5), text_signature = "(model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=(), steps=(), doublets=(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]

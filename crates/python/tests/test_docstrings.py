@@ -240,3 +240,22 @@ def test_unit_suffixed_parameters_state_their_unit() -> None:
             if unit is not None and text is not None and unit not in text:
                 problems.append(f"{qualname}: parameter {p} does not state its unit {unit}")
     assert not problems, "\n".join(problems)
+
+
+def test_examples_run() -> None:
+    # The ``Examples`` sections are doctests (``ahv`` imported); ``+SKIP`` marks the ones that
+    # need files.
+    import doctest
+
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    parser = doctest.DocTestParser()
+    ran = 0
+    for qualname, fn in public_callables():
+        doc = inspect.getdoc(fn) or ""
+        if ">>>" not in doc:
+            continue
+        test = parser.get_doctest(doc, {"ahv": ahv}, qualname, None, 0)
+        runner.run(test)
+        ran += 1
+    assert ran >= 5
+    assert runner.summarize(verbose=False).failed == 0
