@@ -143,9 +143,9 @@ fn need_altitude<T>(viscous: bool, altitude_km: Option<T>, what: &str) -> PyResu
 ///
 /// Examples
 /// --------
-/// >>> r = ahv.aero_point(mach=8.0, alpha_deg=2.0)
-/// >>> sorted(k for k in r if k.startswith("c_"))[:3]
-/// ['c_drag', 'c_lift', 'c_pitch']
+///     >>> r = ahv.aero_point(mach=8.0, alpha_deg=2.0)
+///     >>> sorted(k for k in r if k.startswith("c_"))[:3]
+///     ['c_drag', 'c_lift', 'c_pitch']
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4))]
 #[allow(clippy::too_many_arguments)]

@@ -135,8 +135,8 @@ fn level_trim(
 ///
 /// Examples
 /// --------
-/// >>> ahv.atmosphere(0.0)["temperature_k"]
-/// 288.15
+///     >>> ahv.atmosphere(0.0)["temperature_k"]
+///     288.15
 #[pyfunction]
 fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
     let a = ahv::gas::atmosphere::us76(altitude_km * 1000.0)

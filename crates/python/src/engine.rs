@@ -67,8 +67,8 @@ pub(crate) fn engine_of(vehicle: Option<&Bound<'_, PyAny>>, arg: &str) -> PyResu
 ///
 /// Examples
 /// --------
-/// >>> ahv.engine_point(mach=8.0, altitude_km=26.0, phi=0.5)["status"]
-/// 'ok'
+///     >>> ahv.engine_point(mach=8.0, altitude_km=26.0, phi=0.5)["status"]
+///     'ok'
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, *, mach, alpha_deg=0.0, beta_deg=0.0, altitude_km, phi))]
 fn engine_point<'py>(

@@ -251,11 +251,11 @@ impl PyModel {
     ///
     /// Examples
     /// --------
-    /// >>> m = ahv.Model.paper()
-    /// >>> m.format
-    /// 'ahv-model/1'
-    /// >>> ahv.trim(m, speed_m_s=1788.2, altitude_km=24.4)["status"]
-    /// 'trimmed'
+    ///     >>> m = ahv.Model.paper()
+    ///     >>> m.format
+    ///     'ahv-model/1'
+    ///     >>> ahv.trim(m, speed_m_s=1788.2, altitude_km=24.4)["status"]
+    ///     'trimmed'
     #[staticmethod]
     #[pyo3(signature = (**readings))]
     fn paper(readings: Option<&Bound<'_, PyDict>>) -> PyResult<PyModel> {
@@ -425,9 +425,9 @@ impl PyModel {
     ///
     /// Examples
     /// --------
-    /// >>> r = ahv.Model.paper().eval(mach=8.0, alpha_deg=2.0, altitude_km=26.0)
-    /// >>> sorted(r)[:2]
-    /// ['c_drag', 'c_drag_a']
+    ///     >>> r = ahv.Model.paper().eval(mach=8.0, alpha_deg=2.0, altitude_km=26.0)
+    ///     >>> sorted(r)[:2]
+    ///     ['c_drag', 'c_drag_a']
     #[pyo3(signature = (*, mach, alpha_deg, altitude_km, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, phi=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn eval<'py>(

@@ -51,8 +51,8 @@ fn shock_status(s: ShockStatus) -> &'static str {
 ///
 /// Examples
 /// --------
-/// >>> round(ahv.oblique_shock(2.0, 10.0)["beta_deg"], 2)
-/// 39.31
+///     >>> round(ahv.oblique_shock(2.0, 10.0)["beta_deg"], 2)
+///     39.31
 #[pyfunction]
 #[pyo3(signature = (mach, theta_deg, gamma = 1.4))]
 fn oblique_shock<'py>(

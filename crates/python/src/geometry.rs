@@ -77,8 +77,8 @@ impl PyVehicle {
     ///
     /// Examples
     /// --------
-    /// >>> ahv.Vehicle.preset("winged-cone").has_engine
-    /// False
+    ///     >>> ahv.Vehicle.preset("winged-cone").has_engine
+    ///     False
     #[staticmethod]
     fn preset(name: &str) -> PyResult<Self> {
         let text = ahv::config::preset_toml(name).ok_or_else(|| {
