@@ -246,6 +246,7 @@ def test_examples_run() -> None:
     # The ``Examples`` sections are doctests (``ahv`` imported); ``+SKIP`` marks the ones that
     # need files.
     import doctest
+    import warnings
 
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     parser = doctest.DocTestParser()
@@ -255,7 +256,9 @@ def test_examples_run() -> None:
         if ">>>" not in doc:
             continue
         test = parser.get_doctest(doc, {"ahv": ahv}, qualname, None, 0)
-        runner.run(test)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # validity warnings of the example points
+            runner.run(test)
         ran += 1
     assert ran >= 5
     assert runner.summarize(verbose=False).failed == 0
