@@ -6,17 +6,39 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
 
-/// Reproduces the paper into the folder `out`, as `ahv reproduce` does: the same steps and the
-/// same files (CSV, SVG, JSON, TOML, MCAP and `report.md`; only the timing table differs between
-/// two runs). `preset` is `"paper"` (the default vehicle) or `"winged-cone"` (NASA TM-102610,
-/// aero only); `config` a vehicle configuration file instead (with `preset` left at `"paper"`);
-/// `quick` the coarse grids; `threads` the worker threads (default: all cores).
+/// Reproduce the paper into a folder, as ``ahv reproduce`` does.
 ///
-/// Returns `{"out", "markdown", "files", "kind", "steps", "total_secs"}`: the folder, the path
-/// of `report.md`, every file written (relative to `out`, sorted), `"paper"` or `"aero_only"`,
-/// the timed steps as `(name, seconds)` and the whole run's seconds. Bad input (an unknown
-/// preset, an unreadable configuration, `out` a file) is an `InputError`, a failed step an
-/// `AhvError` naming the step.
+/// The same library call as the command line: the same steps and the same files (CSV, SVG,
+/// JSON, TOML, MCAP and ``report.md``; only the timing table differs between two runs),
+/// without progress bars and with the GIL released.
+///
+/// Parameters
+/// ----------
+/// out : str or os.PathLike
+///     The output folder (created; an existing file there is an error).
+/// preset : str or None, optional
+///     ``"paper"`` (the default vehicle, the whole paper) or ``"winged-cone"`` (NASA
+///     TM-102610: aerodynamics only, with the TM's comparison).
+/// quick : bool, optional
+///     The coarse grids (about 2 s in release) instead of the paper's (about 12 s).
+/// config : str or os.PathLike or None, optional
+///     A vehicle configuration file instead of a preset (leave ``preset`` at ``"paper"``).
+/// threads : int or None, optional
+///     Worker threads (default: every core); the files do not depend on it.
+///
+/// Returns
+/// -------
+/// dict
+///     ``out`` (the folder), ``markdown`` (the path of ``report.md``), ``files`` (every file
+///     written, relative to ``out``, sorted), ``kind`` (``"paper"`` or ``"aero_only"``),
+///     ``steps`` (the timed steps as ``(name, seconds)`` [s]) and ``total_secs`` [s].
+///
+/// Raises
+/// ------
+/// InputError
+///     An unknown preset, an unreadable configuration, ``out`` a file.
+/// AhvError
+///     A failed step (the message names it).
 #[pyfunction]
 #[pyo3(signature = (out, preset="paper", quick=false, config=None, threads=None))]
 fn reproduce<'py>(
