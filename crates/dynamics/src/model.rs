@@ -152,11 +152,8 @@ pub struct OutsideValidity {
 
 /// `x` rounded to 6 significant digits for a message (`0.571429`, not `0.5714285714285714`).
 pub(crate) fn short(x: f64) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
-    (x * scale).round() / scale
+    // Through the decimal text: exact to the digit and safe for any finite x (subnormals too).
+    format!("{x:.5e}").parse().unwrap_or(x)
 }
 
 impl std::fmt::Display for OutsideValidity {
@@ -297,5 +294,9 @@ mod tests {
         assert!(v.outside(&ValidityPoint::default()).is_empty());
         assert_eq!(short(0.5714285714285714), 0.571429);
         assert_eq!(short(-1234567.0), -1234570.0);
+        // Subnormal and huge values stay finite (a fuzz case: a check point at 5e-324 km).
+        assert_eq!(short(5e-324), 5e-324);
+        assert_eq!(short(f64::MAX), 1.79769e308);
+        assert!(short(f64::NAN).is_nan());
     }
 }

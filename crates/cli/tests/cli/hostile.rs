@@ -295,7 +295,8 @@ fn stl_truncated_is_exit_2_and_open_runs_with_a_warning() {
 #[test]
 fn progress_lines_are_off_with_quiet_and_for_short_work() {
     // Short work prints no progress line (the first comes after 5 s) and --quiet is accepted
-    // by every subcommand.
+    // by every subcommand. (Inside the model's altitudes, 25-35 km: a warning is a result, not
+    // progress, and --quiet keeps it.)
     let o = ahv(&["--quiet", "atmosphere", "--altitude-km", "20"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let d = tmp();
@@ -308,7 +309,7 @@ fn progress_lines_are_off_with_quiet_and_for_short_work() {
         "--speed-m-s",
         "1700:1800:100",
         "--altitude-km",
-        "24:25:1",
+        "25:26:1",
         "--out",
         out.to_str().unwrap(),
         "-q",
