@@ -10,16 +10,6 @@ use crate::plot::{Panel, Series, panels_svg};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
 
-/// The names of the six axes of an aero database, as the CSV and the sidecar name them.
-pub const AXIS_NAMES: [&str; 6] = [
-    "mach",
-    "alpha_deg",
-    "beta_deg",
-    "de1_deg",
-    "de2_deg",
-    "dr_deg",
-];
-
 /// The sidecar's description of a vehicle source: its configuration file, every parameter
 /// value (`parameters`), reference values, `[aero]` section and the methods per component.
 pub fn vehicle_description(
@@ -63,7 +53,7 @@ pub fn sidecar_json(
     description: serde_json::Value,
 ) -> serde_json::Value {
     let fallback_rows = db.fallback_panels.iter().filter(|&&n| n > 0).count();
-    let mut axes_json: serde_json::Map<String, serde_json::Value> = AXIS_NAMES
+    let mut axes_json: serde_json::Map<String, serde_json::Value> = crate::pipeline::AERO_AXES
         .iter()
         .zip(db.grid.axes())
         .map(|(n, v)| (n.to_string(), serde_json::json!(v)))

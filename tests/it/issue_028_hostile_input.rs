@@ -137,6 +137,32 @@ fn tiny_areas_and_far_positions_are_refused_by_the_config_loader() {
     }
 }
 
+/// A fuzz case (test_fuzz_cli.py, session 10): the winged-cone's tail with a pointed tip
+/// (`tip_chord_m = -0`, or 0) put the rudder's hinge, given in metres, at ξ = −∞ at the tip and
+/// the mesher panicked in `f64::clamp`. A pointed tip is a real shape: it meshes, finitely.
+#[test]
+fn a_pointed_tail_tip_under_a_rudder_meshes() {
+    let wc = ahv::config::preset_toml("winged-cone").unwrap();
+    for tip in ["-0", "0"] {
+        let text = wc.replacen(
+            "tip_chord_m = 2.00459825",
+            &format!("tip_chord_m = {tip}"),
+            1,
+        );
+        assert_ne!(text, wc, "the tail's tip chord is in the preset");
+        let c = Config::from_toml_str(&text)
+            .and_then(Config::validate)
+            .unwrap();
+        let m = c.vehicle.mesh(&Deflections::default());
+        assert!(m.vertices.iter().all(|v| v.iter().all(|c| c.is_finite())));
+        assert!(
+            m.panels
+                .iter()
+                .all(|p| p.area_m2.is_finite() && p.area_m2 >= 0.0)
+        );
+    }
+}
+
 #[test]
 fn viscous_options_outside_their_physical_range_are_refused() {
     let bad = [

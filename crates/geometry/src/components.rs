@@ -1170,11 +1170,14 @@ enum XiEnd<'a> {
 
 impl XiEnd<'_> {
     fn at(&self, w: &WingShape, eta: f64) -> f64 {
-        match self {
+        let xi = match self {
             XiEnd::Fixed(x) => *x,
             XiEnd::Hinge(c) => c.hinge_xi(w, eta),
             XiEnd::BeforeHinge(c) => c.hinge_xi(w, eta) - c.gap_m / w.chord(eta),
-        }
+        };
+        // A pointed tip (chord 0) puts a hinge given in metres at -inf (or NaN): there the
+        // section has no length and the whole of it is the control surface.
+        if xi.is_nan() { 0.0 } else { xi.clamp(0.0, 1.0) }
     }
 }
 
@@ -1187,7 +1190,8 @@ fn chord_map(w: &WingShape, a: f64, b: f64, k: usize, n_each: usize) -> f64 {
     let pieces = corners.len() + 1;
     let mut ends = vec![a];
     for &c in corners {
-        ends.push(c.clamp(a, b));
+        // max/min, not `clamp`: never a panic, whatever the ends (a ≤ b from `XiEnd::at`).
+        ends.push(c.max(a).min(b));
     }
     ends.push(b);
     let p = (k / n_each).min(pieces - 1);
