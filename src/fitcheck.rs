@@ -251,6 +251,38 @@ pub struct ControlSummary {
     pub corridor_area: f64,
 }
 
+/// Table 6 point `k` (0-based) of `flight` from its trim `t`: the trim root and, where it
+/// trimmed, the short-period pole of the linearization there (the largest real part).
+pub fn control_point(
+    flight: &FlightModel,
+    k: usize,
+    t: &ahv_dynamics::trim::TrimResult,
+) -> ControlPoint {
+    let r = t.root;
+    let short_period = if t.state.is_some() && t.controls.is_some() {
+        flight
+            .linearize(FlightPoint::TABLE6[k])
+            .ok()
+            .and_then(|(_, lin)| {
+                lin.modes
+                    .iter()
+                    .filter(|m| m.name == "short_period")
+                    .map(|m| m.re)
+                    .reduce(f64::max)
+            })
+    } else {
+        None
+    };
+    ControlPoint {
+        point: format!("P{}", k + 1),
+        status: t.status.as_str().to_string(),
+        alpha_deg: r.map(|x| x.alpha_rad.to_degrees()),
+        de_deg: r.map(|x| x.de_rad.to_degrees()),
+        phi: r.map(|x| x.phi),
+        short_period,
+    }
+}
+
 /// Trim, pole and corridor area of `flight` at the Table 6 points; the corridor over the grid
 /// `speeds_m_s` × `altitudes_km` (uniform steps).
 pub fn control_summary(
@@ -260,27 +292,7 @@ pub fn control_summary(
 ) -> Result<ControlSummary> {
     let mut points = Vec::new();
     for (k, &pt) in FlightPoint::TABLE6.iter().enumerate() {
-        let t = flight.trim(pt)?;
-        let r = t.root;
-        let sp = if t.state.is_some() && t.controls.is_some() {
-            flight.linearize(pt).ok().and_then(|(_, lin)| {
-                lin.modes
-                    .iter()
-                    .filter(|m| m.name == "short_period")
-                    .map(|m| m.re)
-                    .reduce(f64::max)
-            })
-        } else {
-            None
-        };
-        points.push(ControlPoint {
-            point: format!("P{}", k + 1),
-            status: t.status.as_str().to_string(),
-            alpha_deg: r.map(|x| x.alpha_rad.to_degrees()),
-            de_deg: r.map(|x| x.de_rad.to_degrees()),
-            phi: r.map(|x| x.phi),
-            short_period: sp,
-        });
+        points.push(control_point(flight, k, &flight.trim(pt)?));
     }
     let cells = flight.corridor(speeds_m_s, altitudes_km, &CorridorOptions::default())?;
     let step = |a: &[f64]| {

@@ -18,7 +18,7 @@ use crate::dynamics::trim::TrimResult;
 use crate::fit::search::SearchOptions;
 use crate::fit::validate::validate;
 use crate::fit::{FitOptions, FitSet, Model, Readings};
-use crate::fitcheck::{ControlPoint, ControlSummary, FitColumn, comparison_markdown};
+use crate::fitcheck::{ControlSummary, FitColumn, comparison_markdown};
 use crate::outputs::aero::{sidecar_json, sidecar_path, vehicle_description};
 use crate::outputs::dynamics::{corridor_csv, corridor_svg, simulate_to_files};
 use crate::pipeline::{
@@ -708,31 +708,7 @@ fn control_of(
     let points = trims
         .iter()
         .enumerate()
-        .map(|(k, t)| {
-            let r = t.root;
-            let sp = if t.state.is_some() && t.controls.is_some() {
-                flight
-                    .linearize(FlightPoint::TABLE6[k])
-                    .ok()
-                    .and_then(|(_, lin)| {
-                        lin.modes
-                            .iter()
-                            .filter(|m| m.name == "short_period")
-                            .map(|m| m.re)
-                            .reduce(f64::max)
-                    })
-            } else {
-                None
-            };
-            ControlPoint {
-                point: format!("P{}", k + 1),
-                status: t.status.as_str().to_string(),
-                alpha_deg: r.map(|x| x.alpha_rad.to_degrees()),
-                de_deg: r.map(|x| x.de_rad.to_degrees()),
-                phi: r.map(|x| x.phi),
-                short_period: sp,
-            }
-        })
+        .map(|(k, t)| crate::fitcheck::control_point(flight, k, t))
         .collect();
     Ok(ControlSummary {
         points,
