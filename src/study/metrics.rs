@@ -33,6 +33,7 @@
 //! one is [`DesignStatus::Failed`], with the message. Neither stops the other designs.
 
 use super::Study;
+pub use crate::pipeline::MachLiftToDrag;
 use crate::pipeline::{FlightPoint, Pipeline, Step};
 use ahv_dynamics::corridor::CorridorOptions;
 use ahv_dynamics::linearize::linearize;
@@ -105,17 +106,6 @@ pub fn stability_derivatives(model: &Model) -> StabilityDerivatives {
         dcn_dbeta_per_deg: (b_hi.c_yaw - b_lo.c_yaw) / 2.0,
         dcl_dbeta_per_deg: (b_hi.c_roll - b_lo.c_roll) / 2.0,
     }
-}
-
-/// The largest L/D at one Mach number.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct MachLiftToDrag {
-    /// Mach number.
-    pub mach: f64,
-    /// The largest L/D on the α axis (`None` where the drag vanishes on every α).
-    pub max_l_over_d: Option<f64>,
-    /// The α where it occurs \[deg\].
-    pub alpha_deg: Option<f64>,
 }
 
 /// What a design does at one cruise point.

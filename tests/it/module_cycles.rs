@@ -26,7 +26,6 @@ const CRATES: [&str; 9] = [
 
 /// The circles known today, per crate root: each a set of top-level modules.
 const KNOWN: &[(&str, &[&str])] = &[
-    ("src", &["pipeline", "study"]),
     (
         "crates/geometry/src",
         &["components", "config", "mesh", "vehicle"],
