@@ -40,11 +40,19 @@ pub fn pipeline_error(e: crate::pipeline::Error) -> anyhow::Error {
 /// Maps a dynamics error: invalid options, atmosphere out of range and a non-physical inertia
 /// are bad input, the rest failures.
 pub fn dynamics_error(e: ahv_dynamics::Error) -> anyhow::Error {
-    use ahv_dynamics::Error as E;
-    match e {
-        E::Invalid { .. } | E::Atmosphere(_) | E::NonPhysicalInertia { .. } => {
-            input_error(e.to_string())
-        }
-        other => anyhow::Error::new(other),
+    if e.is_input() {
+        input_error(e.to_string())
+    } else {
+        anyhow::Error::new(e)
+    }
+}
+
+/// Maps a fit error: bad input (a term, a value, a file that cannot be read) or a failure
+/// (numerical), as [`ahv_fit::Error::is_input`] says.
+pub fn fit_error(e: ahv_fit::Error) -> anyhow::Error {
+    if e.is_input() {
+        input_error(e.to_string())
+    } else {
+        anyhow::Error::new(e)
     }
 }

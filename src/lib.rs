@@ -36,6 +36,7 @@ pub mod pipeline;
 pub mod plot;
 pub mod progress;
 pub mod reproduce;
+pub mod request;
 pub mod study;
 
 pub use ahv_aero as aero;

@@ -42,15 +42,21 @@ pub struct Dispersion {
     pub c_pitch: f64,
 }
 
+impl Dispersion {
+    /// 5 % on C_L, C_D and C_T; 2e-4 on C_m (the order of the paper's fit error, Table 5):
+    /// the front ends' defaults.
+    pub const DEFAULT: Dispersion = Dispersion {
+        c_lift: 0.05,
+        c_drag: 0.05,
+        c_thrust: 0.05,
+        c_pitch: 2e-4,
+    };
+}
+
 impl Default for Dispersion {
-    /// 5 % on C_L, C_D and C_T; 2e-4 on C_m (the order of the paper's fit error, Table 5).
+    /// [`Dispersion::DEFAULT`].
     fn default() -> Self {
-        Self {
-            c_lift: 0.05,
-            c_drag: 0.05,
-            c_thrust: 0.05,
-            c_pitch: 2e-4,
-        }
+        Dispersion::DEFAULT
     }
 }
 

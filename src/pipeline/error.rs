@@ -138,15 +138,12 @@ impl Error {
     /// Whether the input (configuration, patch, grid, flight point, options) was bad, rather
     /// than a computation failing on good input.
     pub fn is_input(&self) -> bool {
-        use ahv_dynamics::Error as D;
         match &self.cause {
             Cause::Config(_) | Cause::Patch { .. } | Cause::Grid { .. } => true,
-            Cause::Aero(_) | Cause::Scramjet(_) => true,
-            Cause::Fit(e) => matches!(e, ahv_fit::Error::Invalid { .. }),
-            Cause::Dynamics(e) => matches!(
-                e,
-                D::Invalid { .. } | D::Atmosphere(_) | D::NonPhysicalInertia { .. }
-            ),
+            Cause::Aero(e) => e.is_input(),
+            Cause::Scramjet(e) => e.is_input(),
+            Cause::Fit(e) => e.is_input(),
+            Cause::Dynamics(e) => e.is_input(),
             Cause::NoEngine => true,
             Cause::NoTrim { .. } => false,
         }

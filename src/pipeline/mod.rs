@@ -225,11 +225,7 @@ impl Pipeline {
 
     /// The largest L/D per Mach of `machs` over the α axis `alphas_deg` at β = 0 and zero
     /// deflections (step `aero database`): a longitudinal panel sweep, as `ahv aero plot`.
-    pub fn max_l_over_d(
-        &self,
-        machs: &[f64],
-        alphas_deg: &[f64],
-    ) -> Result<Vec<MachLiftToDrag>> {
+    pub fn max_l_over_d(&self, machs: &[f64], alphas_deg: &[f64]) -> Result<Vec<MachLiftToDrag>> {
         let axes = AeroAxes {
             mach: machs.to_vec(),
             alpha_rad: alphas_deg.iter().map(|a| a.to_radians()).collect(),

@@ -42,8 +42,8 @@ pub struct ReproduceRequest {
     /// A built-in vehicle instead of `config`: `paper` or `winged-cone`
     /// (`ahv_geometry::presets::PRESETS`).
     pub preset: Option<String>,
-    /// Worker threads for the sweeps, fits and corridors (`None` or 0: all cores). The run uses
-    /// a pool of its own, never the global one.
+    /// Worker threads for the sweeps, fits and corridors (`None`: all cores; 1 to
+    /// `request::MAX_THREADS`). The run uses a pool of its own, never the global one.
     pub threads: Option<usize>,
 }
 
@@ -62,15 +62,7 @@ pub struct Reproduction {
 
 /// The whole configuration of `config` (or the default), as given.
 fn load_raw(path: Option<&Path>) -> Result<crate::config::Config> {
-    match path {
-        None => Ok(crate::config::Config::default()),
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| input_error(format!("config {}: {e}", p.display())))?;
-            crate::config::Config::from_toml_str(&text)
-                .map_err(|e| input_error(format!("config {}: {e}", p.display())))
-        }
-    }
+    Ok(crate::request::read_config(path)?)
 }
 
 /// The validated pipeline of a request (bad input before any step).
@@ -114,15 +106,9 @@ pub fn reproduce(req: &ReproduceRequest, progress: &dyn Progress) -> Result<Repr
         )));
     }
     let pipeline = pipeline_of(req)?;
+    let pool = crate::request::thread_pool(req.threads)?;
     std::fs::create_dir_all(&req.out)
         .with_context(|| format!("creating the output folder {}", req.out.display()))?;
-    let mut pool = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = req.threads
-        && n > 0
-    {
-        pool = pool.num_threads(n);
-    }
-    let pool = pool.build().context("building the thread pool")?;
     let out = clock::Out::new(&req.out);
     let report = if pipeline.has_engine() {
         Report::Paper(Box::new(pool.install(|| {

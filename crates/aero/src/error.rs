@@ -34,6 +34,16 @@ impl Error {
             allowed: allowed.to_string(),
         }
     }
+
+    /// Whether the error is bad input: always (an invalid flight condition, axis, method or
+    /// viscous option, or the gas and geometry errors under them, which are input too).
+    pub fn is_input(&self) -> bool {
+        match self {
+            Error::Invalid { .. } => true,
+            Error::Gas(e) => e.is_input(),
+            Error::Geometry(e) => e.is_input(),
+        }
+    }
 }
 
 /// Result with this crate's [`Error`].

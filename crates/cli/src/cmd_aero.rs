@@ -9,8 +9,9 @@ use ahv::aero::config::{AeroConfig, MethodLaws, SideMethods};
 use ahv::aero::methods::Method;
 use ahv::aero::sweep::{MeshSource, PointInputs, SweepAxes};
 use ahv::aero::vehicle::{StlSource, VehicleSource};
-use ahv::aero::viscous::{AxisymmetricModel, BoundaryLayerModel, ViscousConfig, ViscousInputs};
+use ahv::aero::viscous::ViscousConfig;
 use ahv::outputs::aero::{aero_figures, sidecar_json, sidecar_path, vehicle_description};
+use ahv::request::aero as request;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::collections::BTreeMap;
@@ -106,18 +107,13 @@ pub(crate) struct RateArgs {
     #[arg(long)]
     rates: bool,
     /// With --rates: the central-difference step in each non-dimensional rate (1e-7 to 0.05).
-    #[arg(long, default_value_t = ahv::aero::rates::RATE_STEP, requires = "rates")]
+    #[arg(long, default_value_t = request::DEFAULT_RATE_STEP, requires = "rates")]
     rate_step: f64,
 }
 
 impl RateArgs {
     fn step(&self) -> Result<Option<f64>> {
-        if !self.rates {
-            return Ok(None);
-        }
-        ahv::aero::rates::validate_step(self.rate_step)
-            .map_err(|e| input_error(format!("--rate-step: {e}")))?;
-        Ok(Some(self.rate_step))
+        Ok(request::rate_step(self.rates, self.rate_step)?)
     }
 }
 
@@ -131,7 +127,7 @@ pub(crate) struct ViscousArgs {
     viscous: bool,
     /// With --viscous: laminar, turbulent (from the leading edge) or transition (laminar until
     /// Re_theta/M_e reaches --transition-re-theta-over-mach, turbulent after).
-    #[arg(long, default_value = "transition", requires = "viscous")]
+    #[arg(long, default_value = request::DEFAULT_BOUNDARY_LAYER, requires = "viscous")]
     boundary_layer: String,
     /// With --viscous: a fixed wall temperature [K] (50 to 5000). Default: radiative
     /// equilibrium with --emissivity.
@@ -154,7 +150,7 @@ pub(crate) struct ViscousArgs {
     /// (laminar momentum-thickness Reynolds number over the edge Mach number; 1 to 1e5).
     #[arg(
         long,
-        default_value_t = 200.0,
+        default_value_t = request::DEFAULT_TRANSITION_RE_THETA_OVER_MACH,
         requires = "viscous",
         allow_hyphen_values = true
     )]
@@ -163,7 +159,7 @@ pub(crate) struct ViscousArgs {
     /// `kind = "revolution"` component): mangler (the flat-plate law at Mangler's equivalent
     /// length: a sharp cone's laminar friction sqrt(3) times the plate's) or flat-plate. Meshes
     /// and wings always carry the flat plate.
-    #[arg(long, default_value = "mangler", requires = "viscous")]
+    #[arg(long, default_value = request::DEFAULT_AXISYMMETRIC, requires = "viscous")]
     axisymmetric: String,
 }
 
@@ -377,44 +373,21 @@ pub(crate) fn run(cmd: AeroCommand) -> Result<()> {
 }
 
 /// The viscous settings of the flags at `altitude_km`; the nose radius is the flag's, else the
-/// vehicle's (none for a mesh). Errors name the flag.
+/// vehicle's (none for a mesh).
 fn viscous_config(v: &ViscousArgs, altitude_km: f64, loaded: &Loaded) -> Result<ViscousConfig> {
-    let boundary_layer = v
-        .boundary_layer
-        .parse::<BoundaryLayerModel>()
-        .map_err(|e| input_error(format!("--boundary-layer {e}")))?;
-    let axisymmetric = v
-        .axisymmetric
-        .parse::<AxisymmetricModel>()
-        .map_err(|e| input_error(format!("--axisymmetric {e}")))?;
-    let inputs = ViscousInputs {
-        axisymmetric,
-        boundary_layer,
+    let req = request::ViscousRequest {
+        boundary_layer: v.boundary_layer.clone(),
         wall_temperature_k: v.wall_temperature_k,
         emissivity: v.emissivity,
         nose_radius_m: v.nose_radius_m,
         transition_re_theta_over_mach: v.transition_re_theta_over_mach,
+        axisymmetric: v.axisymmetric.clone(),
     };
-    inputs
-        .config(altitude_km, loaded.nose_radius_m)
-        .map_err(|e| input_error(format!("--{}", flag_of(&e.to_string()))))
-}
-
-/// "altitude_km = 90: allowed ..." → "altitude-km 90: allowed ..." (the flag's spelling).
-fn flag_of(msg: &str) -> String {
-    match msg.split_once(" = ") {
-        Some((field, rest)) => format!("{} {rest}", field.replace('_', "-")),
-        None => msg.to_string(),
-    }
+    Ok(req.config(altitude_km, loaded.nose_radius_m)?)
 }
 
 fn require_altitude(v: &ViscousArgs, altitude_km: Option<f64>) -> Result<Option<f64>> {
-    match (v.viscous, altitude_km) {
-        (true, None) => Err(input_error(
-            "--viscous needs --altitude-km (the free stream's altitude, 0 to 86 km)",
-        )),
-        (_, a) => Ok(a),
-    }
+    Ok(request::viscous_altitude(v.viscous, altitude_km)?)
 }
 
 /// A loaded geometry source with its pressure laws and a description for the sidecar.
@@ -429,14 +402,6 @@ struct Loaded {
 fn parse_method(flag: &str, text: &str) -> Result<Method> {
     text.parse::<Method>()
         .map_err(|e| input_error(format!("--{flag}: {e}")))
-}
-
-fn finite_positive(flag: &str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(input_error(format!("--{flag} {v}: allowed finite and > 0")))
-    }
 }
 
 /// The parts of `--mesh`: `(name, path)`, a bare `FILE` named [`StlSource::COMPONENT`] (then
@@ -515,9 +480,9 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
             )));
         }
         let reference = RefGeometry {
-            s_m2: finite_positive("sref", args.sref)?,
-            c_m: finite_positive("cref", args.cref)?,
-            b_m: finite_positive("bref", args.bref)?,
+            s_m2: request::positive("sref", args.sref)?,
+            c_m: request::positive("cref", args.cref)?,
+            b_m: request::positive("bref", args.bref)?,
             moment_ref_m: ahv::aero::nalgebra::Vector3::new(coords[0], coords[1], coords[2]),
         };
         let names: Vec<String> = parts.iter().map(|(n, _)| n.clone()).collect();
@@ -567,11 +532,7 @@ fn load(args: &SourceArgs) -> Result<Loaded> {
     }
     let (vehicle, aero) = match &args.config {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| input_error(format!("--config {}: {e}", path.display())))?;
-            let cfg = ahv::config::Config::from_toml_str(&text)
-                .and_then(ahv::config::Config::validate)
-                .map_err(|e| input_error(format!("--config {}: {e}", path.display())))?;
+            let cfg = ahv::request::read_valid_config(Some(path))?;
             (cfg.vehicle, cfg.aero)
         }
         None => (ahv::geometry::Vehicle::default(), AeroConfig::default()),
@@ -687,6 +648,8 @@ fn run_point(a: PointArgs) -> Result<()> {
 
 fn run_surface(a: SurfaceArgs) -> Result<()> {
     let loaded = load(&a.source)?;
+    // The surface's free stream without --viscous: any altitude (the pressures do not depend
+    // on it).
     let altitude_km = require_altitude(&a.viscous, a.altitude_km)?.unwrap_or(30.0);
     let inputs = a.at.inputs();
     let cfg = if a.viscous.viscous {
@@ -757,14 +720,9 @@ fn run_sweep(a: SweepArgs) -> Result<()> {
     let axes = axes_deg.to_rad();
     axes.validate().map_err(|e| input_error(e.to_string()))?;
     let loaded = load(&a.source)?;
-    let altitudes_km = match (&a.altitude_km, a.viscous.viscous) {
-        (Some(t), true) => Some(parse_range("altitude-km", t)?),
-        (None, true) => {
-            return Err(input_error(
-                "--viscous needs --altitude-km (an axis: the free stream's altitudes, 0 to 86 km)",
-            ));
-        }
-        _ => None,
+    let altitudes_km = match request::viscous_altitude(a.viscous.viscous, a.altitude_km.as_ref())? {
+        Some(t) => Some(parse_range("altitude-km", t)?),
+        None => None,
     };
     // Every altitude is checked with the flags (the error names the first bad one).
     let viscous = match &altitudes_km {

@@ -1,11 +1,9 @@
 //! `ahv config default | check FILE` (issue 2), and the loader every `--config` flag uses.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Subcommand;
-use std::path::Path;
 
 use crate::util::{input_error, print_text};
-use ahv::config::{Config, Error as ConfigError, ValidConfig};
 
 /// `ahv config` subcommands.
 #[derive(Subcommand)]
@@ -51,7 +49,7 @@ pub(crate) fn run(cmd: ConfigCommand) -> Result<()> {
             print_text(&text)
         }
         ConfigCommand::Check { file } => {
-            let cfg = load_config(Some(&file))?;
+            let cfg = ahv::request::read_valid_config(Some(&file))?;
             let v = &cfg.vehicle;
             match v.components() {
                 None => print_text(&format!(
@@ -74,29 +72,4 @@ pub(crate) fn run(cmd: ConfigCommand) -> Result<()> {
             }
         }
     }
-}
-
-/// Reads and validates a whole-file configuration; `None` gives the built-in default vehicle.
-/// Bad files are input errors (exit 2) listing every problem.
-pub(crate) fn load_config(path: Option<&Path>) -> Result<ValidConfig> {
-    let cfg = match path {
-        None => Config::default(),
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .with_context(|| format!("reading configuration {}", p.display()))
-                .map_err(|e| input_error(format!("{e:#}")))?;
-            Config::from_toml_str(&text)
-                .map_err(|e| input_error(format!("{}: {e}", p.display())))?
-        }
-    };
-    cfg.validate().map_err(|e| {
-        let name = path.map_or_else(
-            || "default configuration".to_string(),
-            |p| p.display().to_string(),
-        );
-        match e {
-            ConfigError::Invalid(_) | ConfigError::Toml(_) => input_error(format!("{name}: {e}")),
-            other => input_error(format!("{name}: {other}")),
-        }
-    })
 }

@@ -1,22 +1,24 @@
 //! `ahv trim | corridor | linearize | simulate` (issue 6): the 6-DOF model of a model file.
 
 use crate::cmd_model::fit_error;
-use crate::util::{
-    atomic_write, fmt_opt, input_error, parse_range, print_json, print_text, thread_pool,
-};
-use ahv::dynamics::corridor::{
-    CorridorOptions, CorridorSummary, EngineOperability, corridor_point_with,
-};
-use ahv::dynamics::eom::{HeatingModel, Vehicle6Dof, VehicleOptions};
+use crate::util::{atomic_write, fmt_opt, input_error, parse_range, print_json, print_text};
+use ahv::dynamics::corridor::{CorridorSummary, EngineOperability, corridor_point_with};
+use ahv::dynamics::eom::Vehicle6Dof;
 use ahv::dynamics::linearize::linearize;
-use ahv::dynamics::scenario::StepCommand;
-use ahv::dynamics::simulate::{Gust, InputChannel, InputEvent, InputShape, SimOptions};
+use ahv::dynamics::simulate::{Gust, InputEvent, InputShape};
 use ahv::dynamics::trim::{TrimAxes, TrimOptions, TrimResult, trim};
 use ahv::error::dynamics_error as dyn_err;
 use ahv::fit::AnyModel;
+use ahv::montecarlo::Dispersion;
 use ahv::outputs::dynamics::{corridor_csv, corridor_svg, simulate_to_files};
 use ahv::pipeline::{Control, FlightModel};
 use ahv::plot::{Panel, Series, panels_svg};
+use ahv::request::dynamics::{
+    self as request, CorridorLimits, DEFAULT_DT_S, DEFAULT_HEATING_MAX_W_M2, DEFAULT_Q_MAX_PA,
+    DEFAULT_RAMP_S, DEFAULT_RATE_HZ, DEFAULT_SEED, DEFAULT_STEP_TIME_S, HeatingKind,
+    SimulateRequest, VehicleRequest, table6_checks,
+};
+use ahv::request::{read_valid_config, thread_pool};
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
@@ -43,10 +45,11 @@ pub(crate) struct VehicleArgs {
     /// V^3.15, alias eq50), sutton-graves or fay-riddell (at --nose-radius-m), or vehicle: the
     /// vehicle's own stagnation heating, Fay-Riddell (cold wall 300 K) at the nose radius of
     /// the --heating-vehicle file.
-    #[arg(long, value_enum, default_value_t = Heating::PowerLaw)]
-    heating: Heating,
-    /// Nose radius [m] for --heating sutton-graves|fay-riddell (0.0001 to 10; default 0.1 m);
-    /// with --heating vehicle it replaces the vehicle's.
+    #[arg(long, default_value_t = HeatingKind::default().to_string())]
+    heating: String,
+    /// Nose radius [m] for --heating sutton-graves|fay-riddell (0.0001 to 10; default 0.1 m,
+    /// `ahv::request::dynamics::DEFAULT_NOSE_RADIUS_M`); with --heating vehicle it replaces
+    /// the vehicle's.
     #[arg(long = "nose-radius-m")]
     nose_radius_m: Option<f64>,
     /// The vehicle file (`[vehicle]`, its `nose_radius_m`) of --heating vehicle, or `default`
@@ -60,15 +63,6 @@ pub(crate) struct VehicleArgs {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum Heating {
-    #[value(alias = "eq50")]
-    PowerLaw,
-    SuttonGraves,
-    FayRiddell,
-    Vehicle,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
 enum Axes {
     Full,
     Longitudinal,
@@ -77,42 +71,24 @@ enum Axes {
 fn load(v: &VehicleArgs) -> Result<(AnyModel, Vehicle6Dof)> {
     let model = AnyModel::load(&v.model)
         .map_err(|e| fit_error(e).context(v.model.display().to_string()))?;
-    let [r0, r1] = ahv::geometry::bounds::NOSE_RADIUS_M;
-    if let Some(r) = v.nose_radius_m
-        && !ahv::geometry::bounds::within(r, [r0, r1])
-    {
-        return Err(input_error(format!(
-            "--nose-radius-m {r}: allowed {r0} to {r1} m"
-        )));
-    }
-    let rn = v.nose_radius_m.unwrap_or(0.1);
-    let opts = VehicleOptions {
-        ixz_override_kg_m2: v.ixz_kg_m2,
+    let req = VehicleRequest {
+        ixz_kg_m2: v.ixz_kg_m2,
         allow_nonphysical_inertia: v.allow_nonphysical_inertia,
-        side_force_sign: if v.flip_side_force { -1.0 } else { 1.0 },
-        transport_rate: false,
-        heating: match v.heating {
-            Heating::PowerLaw => HeatingModel::default(),
-            Heating::SuttonGraves => HeatingModel::sutton_graves(rn),
-            Heating::FayRiddell => HeatingModel::fay_riddell(rn),
-            Heating::Vehicle => {
-                let file = (v.heating_vehicle != "default")
-                    .then(|| std::path::Path::new(v.heating_vehicle.as_str()));
-                let cfg = crate::cmd_engine::load_config_file(file)?;
-                let r = v
-                    .nose_radius_m
-                    .unwrap_or_else(|| cfg.vehicle.nose_radius_m());
-                if r.is_nan() || r <= 0.0 {
-                    return Err(input_error(format!(
-                        "--heating vehicle: {}: nose_radius_m {r}: must be > 0 m for the \
-                         stagnation heating (or give --nose-radius-m)",
-                        v.heating_vehicle
-                    )));
-                }
-                HeatingModel::fay_riddell(r)
-            }
-        },
+        flip_side_force: v.flip_side_force,
+        heating: v.heating.parse()?,
+        nose_radius_m: v.nose_radius_m,
     };
+    // The heating vehicle is read only for `--heating vehicle` (and only then is a bad file
+    // an error).
+    let vehicle_nose_radius_m = match req.heating {
+        HeatingKind::Vehicle => {
+            let file = (v.heating_vehicle != "default")
+                .then(|| std::path::Path::new(v.heating_vehicle.as_str()));
+            Some(read_valid_config(file)?.vehicle.nose_radius_m())
+        }
+        _ => None,
+    };
+    let opts = req.options(vehicle_nose_radius_m)?;
     let veh = Vehicle6Dof::from_model(&model, &opts)
         .map_err(|e| input_error(format!("{}: {e}", v.model.display())))?;
     Ok((model, veh))
@@ -233,10 +209,10 @@ pub(crate) struct CorridorArgs {
     #[arg(long = "engine", value_name = "FILE.toml|default")]
     engine: Option<String>,
     /// Maximum dynamic pressure [Pa] (Eq. 49).
-    #[arg(long = "q-max-pa", default_value_t = 9e4)]
+    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA)]
     q_max_pa: f64,
     /// Maximum heating [W/m^2] (Eq. 50).
-    #[arg(long = "heating-max-w-m2", default_value_t = 7.9e5)]
+    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2)]
     heating_max_w_m2: f64,
     /// Worker threads (default: all cores); output is identical for any value.
     #[arg(long)]
@@ -246,14 +222,11 @@ pub(crate) struct CorridorArgs {
     json: bool,
 }
 
-/// The Table 6 points (V m/s, H km).
-const TABLE6: [(f64, f64); 3] = [(1788.2, 24.4), (1812.7, 24.4), (1963.8, 30.5)];
-
 fn parse_checks(list: &[String]) -> Result<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     for c in list {
         if c.trim() == "paper" {
-            out.extend(TABLE6);
+            out.extend(table6_checks());
             continue;
         }
         let parts: Vec<&str> = c.split(',').collect();
@@ -280,21 +253,11 @@ pub(crate) fn run_corridor(a: CorridorArgs) -> Result<()> {
     let alts_km = parse_range("altitude-km", &a.altitude_km)?;
     let alts: Vec<f64> = alts_km.iter().map(|h| h * 1000.0).collect();
     let checks = parse_checks(&a.check)?;
-    for (name, v) in [
-        ("q-max-pa", a.q_max_pa),
-        ("heating-max-w-m2", a.heating_max_w_m2),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(input_error(format!(
-                "--{name} {v}: must be a finite value > 0"
-            )));
-        }
-    }
-    let opts = CorridorOptions {
+    let opts = CorridorLimits {
         q_max_pa: a.q_max_pa,
         heating_max_w_m2: a.heating_max_w_m2,
-        ..CorridorOptions::default()
-    };
+    }
+    .options()?;
     let engine = match a.engine.as_deref() {
         None => None,
         Some(e) => Some(ahv::operability::ScramjetOperability(
@@ -457,13 +420,13 @@ pub(crate) struct SimulateArgs {
     #[arg(long)]
     out: PathBuf,
     /// Controller: lqr (built in) or none (open loop at the trim controls).
-    #[arg(long, value_enum, default_value_t = ControllerKind::Lqr)]
-    controller: ControllerKind,
+    #[arg(long, default_value = "lqr")]
+    controller: String,
     /// Log rate [Hz].
-    #[arg(long = "rate-hz", default_value_t = 50.0)]
+    #[arg(long = "rate-hz", default_value_t = DEFAULT_RATE_HZ)]
     rate_hz: f64,
     /// Integration step [s].
-    #[arg(long = "dt-s", default_value_t = 1e-3)]
+    #[arg(long = "dt-s", default_value_t = DEFAULT_DT_S)]
     dt_s: f64,
     /// A step input CH:START_S:DURATION_S:AMPLITUDE (repeatable; duration 0 = held).
     #[arg(long, allow_hyphen_values = true)]
@@ -483,10 +446,10 @@ pub(crate) struct SimulateArgs {
     #[arg(long = "speed-step-m-s", allow_hyphen_values = true)]
     speed_step_m_s: Option<f64>,
     /// Time of the commanded step [s].
-    #[arg(long = "step-time-s", default_value_t = 5.0)]
+    #[arg(long = "step-time-s", default_value_t = DEFAULT_STEP_TIME_S)]
     step_time_s: f64,
     /// Duration of the 1-cosine ramp of the reference after the step [s] (0: a sharp step).
-    #[arg(long = "ramp-s", default_value_t = 20.0)]
+    #[arg(long = "ramp-s", default_value_t = DEFAULT_RAMP_S)]
     ramp_s: f64,
     /// Also write time histories (altitude, speed, α, pitch rate, elevator, δT) as SVG.
     #[arg(long, value_name = "FILE.svg")]
@@ -494,29 +457,29 @@ pub(crate) struct SimulateArgs {
     /// Stop when the dynamic pressure exceeds this [Pa] (status limit_exceeded; the paper's
     /// Eq. 49 by default: raise it for another vehicle, e.g. 2e5 for Wang & Stengel's Mach 15
     /// cruise at 1.3e5 Pa).
-    #[arg(long = "q-max-pa", default_value_t = 9e4)]
+    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA)]
     q_max_pa: f64,
     /// Stop when the heating rate exceeds this [W/m^2] (the paper's Eq. 50 by default).
-    #[arg(long = "heating-max-w-m2", default_value_t = 7.9e5)]
+    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2)]
     heating_max_w_m2: f64,
     /// Also fly N dispersed copies of the model (seeded Monte Carlo over C_L, C_D, C_T, C_m)
     /// with the controller designed on the nominal one; --json adds `monte_carlo`.
     #[arg(long = "monte-carlo", value_name = "N")]
     monte_carlo: Option<usize>,
     /// Seed of the Monte Carlo draws (same seed, same runs, any thread count).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// One-sigma relative dispersion of C_L.
-    #[arg(long = "sigma-lift", default_value_t = 0.05)]
+    #[arg(long = "sigma-lift", default_value_t = Dispersion::DEFAULT.c_lift)]
     sigma_lift: f64,
     /// One-sigma relative dispersion of C_D.
-    #[arg(long = "sigma-drag", default_value_t = 0.05)]
+    #[arg(long = "sigma-drag", default_value_t = Dispersion::DEFAULT.c_drag)]
     sigma_drag: f64,
     /// One-sigma relative dispersion of C_T.
-    #[arg(long = "sigma-thrust", default_value_t = 0.05)]
+    #[arg(long = "sigma-thrust", default_value_t = Dispersion::DEFAULT.c_thrust)]
     sigma_thrust: f64,
     /// One-sigma absolute dispersion of C_m.
-    #[arg(long = "sigma-pitch", default_value_t = 2e-4)]
+    #[arg(long = "sigma-pitch", default_value_t = Dispersion::DEFAULT.c_pitch)]
     sigma_pitch: f64,
     /// The Monte Carlo's dispersion plot (altitude and speed of every run, final altitude
     /// error against the C_L factor) as SVG.
@@ -587,24 +550,15 @@ fn dispersion_svg(
     )
 }
 
-#[derive(Clone, Copy, ValueEnum, PartialEq)]
-enum ControllerKind {
-    Lqr,
-    None,
-}
-
+/// `START_S:DURATION_S:AMPLITUDE_M_S`.
 fn parse_gust(text: &str) -> Result<Gust> {
     let n: Option<Vec<f64>> = text
         .split(':')
-        .map(|s| s.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .map(|s| s.trim().parse::<f64>().ok())
         .collect();
     match n.as_deref() {
-        Some(&[start_s, duration_s, amplitude_m_s]) if start_s >= 0.0 && duration_s > 0.0 => {
-            Ok(Gust {
-                start_s,
-                duration_s,
-                amplitude_m_s,
-            })
+        Some(&[start_s, duration_s, amplitude_m_s]) => {
+            Ok(request::gust(start_s, duration_s, amplitude_m_s)?)
         }
         _ => Err(input_error(format!(
             "--gust {text:?}: expected START_S:DURATION_S:AMPLITUDE_M_S (start >= 0 s, duration > 0 s, amplitude in m/s, upward positive)"
@@ -612,120 +566,73 @@ fn parse_gust(text: &str) -> Result<Gust> {
     }
 }
 
+/// `CH:START_S:DURATION_S:AMPLITUDE`.
 fn parse_input(text: &str, shape: InputShape) -> Result<InputEvent> {
-    let bad = || {
-        input_error(format!(
-            "input {text:?}: expected CH:START_S:DURATION_S:AMPLITUDE with CH de, da, de1, de2, dr or phi"
-        ))
-    };
     let p: Vec<&str> = text.split(':').collect();
-    if p.len() != 4 {
-        return Err(bad());
-    }
-    let channel = match p[0] {
-        "de" => InputChannel::De,
-        "da" => InputChannel::Da,
-        "de1" => InputChannel::De1,
-        "de2" => InputChannel::De2,
-        "dr" => InputChannel::Dr,
-        "phi" => InputChannel::Phi,
-        _ => return Err(bad()),
-    };
-    let n: Vec<f64> = p[1..]
+    let n: Option<Vec<f64>> = p
         .iter()
-        .map(|s| s.parse::<f64>().ok().filter(|v| v.is_finite()))
-        .collect::<Option<_>>()
-        .ok_or_else(bad)?;
-    let amplitude = if channel == InputChannel::Phi {
-        n[2]
-    } else {
-        n[2].to_radians()
-    };
-    Ok(InputEvent {
-        channel,
-        shape,
-        start_s: n[0],
-        duration_s: n[1],
-        amplitude,
-    })
+        .skip(1)
+        .map(|s| s.trim().parse::<f64>().ok())
+        .collect();
+    match n.as_deref() {
+        Some(&[start_s, duration_s, amplitude]) if p.len() == 4 => Ok(request::input_event(
+            p[0].trim(),
+            shape,
+            start_s,
+            duration_s,
+            amplitude,
+        )?),
+        _ => Err(input_error(format!(
+            "input {text:?}: expected CH:START_S:DURATION_S:AMPLITUDE with CH de, da, de1, de2, dr or phi"
+        ))),
+    }
 }
 
 pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
     let (model, veh) = load(&a.vehicle)?;
-    let mut inputs = Vec::new();
-    for s in &a.step {
-        inputs.push(parse_input(s, InputShape::Step)?);
-    }
-    for s in &a.doublet {
-        inputs.push(parse_input(s, InputShape::Doublet)?);
-    }
-    let gusts = a
-        .gust
-        .iter()
-        .map(|g| parse_gust(g))
-        .collect::<Result<Vec<_>>>()?;
-    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
-    let opts = SimOptions {
+    let mut req = SimulateRequest {
         duration_s: a.duration_s,
         dt_s: a.dt_s,
-        log_rate_hz: a.rate_hz,
-        inputs,
-        gusts,
+        rate_hz: a.rate_hz,
+        controller: a.controller.parse()?,
+        inputs: Vec::new(),
+        gusts: Vec::new(),
+        altitude_step_m: a.altitude_step_m,
+        speed_step_m_s: a.speed_step_m_s,
+        step_time_s: a.step_time_s,
+        ramp_s: a.ramp_s,
         q_max_pa: a.q_max_pa,
         heating_max_w_m2: a.heating_max_w_m2,
+        monte_carlo: a.monte_carlo,
+        seed: a.seed,
+        sigma: Dispersion {
+            c_lift: a.sigma_lift,
+            c_drag: a.sigma_drag,
+            c_thrust: a.sigma_thrust,
+            c_pitch: a.sigma_pitch,
+        },
     };
+    for s in &a.step {
+        req.inputs.push(parse_input(s, InputShape::Step)?);
+    }
+    for s in &a.doublet {
+        req.inputs.push(parse_input(s, InputShape::Doublet)?);
+    }
+    for g in &a.gust {
+        req.gusts.push(parse_gust(g)?);
+    }
+    // Every option is checked before a file is opened: a failed run leaves none.
+    req.validate()?;
+    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
+    let opts = req.sim_options();
+    let control = req.control()?.unwrap_or(Control::Lqr);
     let flight = FlightModel {
         model,
         vehicle: veh,
         engine: None,
     };
-    let step = (a.altitude_step_m.is_some() || a.speed_step_m_s.is_some()).then(|| StepCommand {
-        altitude_step_m: a.altitude_step_m.unwrap_or(0.0),
-        speed_step_m_s: a.speed_step_m_s.unwrap_or(0.0),
-        step_time_s: a.step_time_s,
-        ramp_s: a.ramp_s,
-    });
-    let control = match (a.controller, step) {
-        (ControllerKind::None, Some(_)) => {
-            return Err(input_error(
-                "--altitude-step-m / --speed-step-m-s: a commanded step is tracked by the built-in \
-                 controller; drop --controller none",
-            ));
-        }
-        (ControllerKind::Lqr, Some(cmd)) => Control::Track(cmd),
-        (ControllerKind::Lqr, None) => Control::Lqr,
-        (ControllerKind::None, None) => Control::None,
-    };
-    // Every option is checked before a file is opened: a failed run leaves none. The step's
-    // times are checked whether or not a step is commanded (a NaN is never silently unused).
-    opts.validate().map_err(dyn_err)?;
-    StepCommand {
-        altitude_step_m: a.altitude_step_m.unwrap_or(0.0),
-        speed_step_m_s: a.speed_step_m_s.unwrap_or(0.0),
-        step_time_s: a.step_time_s,
-        ramp_s: a.ramp_s,
-    }
-    .validate()
-    .map_err(dyn_err)?;
-    let mc_opts = a
-        .monte_carlo
-        .map(|runs| ahv::montecarlo::MonteCarloOptions {
-            runs,
-            seed: a.seed,
-            sigma: ahv::montecarlo::Dispersion {
-                c_lift: a.sigma_lift,
-                c_drag: a.sigma_drag,
-                c_thrust: a.sigma_thrust,
-                c_pitch: a.sigma_pitch,
-            },
-            control,
-            sim: opts.clone(),
-        });
-    if let Some(m) = &mc_opts {
-        m.validate().map_err(crate::util::pipeline_error)?;
-    }
     // The Monte Carlo runs first: when it fails, no log of the nominal run is left either.
-    let mc = match mc_opts {
+    let mc = match req.monte_carlo_options()? {
         None => None,
         Some(mc_opts) => {
             let pool = thread_pool(a.threads)?;

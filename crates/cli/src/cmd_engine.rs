@@ -148,24 +148,9 @@ fn load_engine(cfg: &ConfigArg) -> Result<Engine> {
     load_engine_file(cfg.config.as_deref())
 }
 
-/// The validated configuration of a vehicle file, or the default vehicle's for `None`.
-pub(crate) fn load_config_file(path: Option<&std::path::Path>) -> Result<ahv::config::ValidConfig> {
-    let config = match path {
-        None => ahv::config::Config::default(),
-        Some(path) => {
-            // A file that cannot be read is bad input (exit 2), as for `--model` and `--mesh`.
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
-            ahv::config::Config::from_toml_str(&text)
-                .map_err(|e| input_error(format!("{}: {e}", path.display())))?
-        }
-    };
-    config.validate().map_err(|e| input_error(e.to_string()))
-}
-
 /// The engine of a vehicle file, or of the default vehicle for `None`.
 pub(crate) fn load_engine_file(path: Option<&std::path::Path>) -> Result<Engine> {
-    let valid = load_config_file(path)?;
+    let valid = ahv::request::read_valid_config(path)?;
     valid.engine.ok_or_else(|| {
         input_error(format!(
             "{}: this vehicle has no engine (a vehicle from [[vehicle.components]], such as the \

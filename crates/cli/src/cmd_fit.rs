@@ -316,16 +316,7 @@ pub(crate) fn run(a: FitArgs) -> Result<()> {
 }
 
 fn load_pipeline(config: Option<&Path>) -> Result<Pipeline> {
-    let raw = match config {
-        None => ahv::config::Config::default(),
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| input_error(format!("{}: {e}", path.display())))?;
-            ahv::config::Config::from_toml_str(&text)
-                .map_err(|e| input_error(format!("{}: {e}", path.display())))?
-        }
-    };
-    Pipeline::new(raw).map_err(pipeline_error)
+    Pipeline::new(ahv::request::read_config(config)?).map_err(pipeline_error)
 }
 
 /// The tables' box as two-level grids (each axis [min, max]).

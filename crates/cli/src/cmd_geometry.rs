@@ -3,7 +3,6 @@
 use anyhow::Result;
 use clap::Args;
 
-use crate::cmd_config::load_config;
 use crate::util::{input_error, print_json};
 use ahv::geometry::Deflections;
 
@@ -54,7 +53,7 @@ pub(crate) fn run(a: GeometryArgs) -> Result<()> {
             )));
         }
     }
-    let mut vehicle = load_config(a.config.as_deref())?.vehicle;
+    let mut vehicle = ahv::request::read_valid_config(a.config.as_deref())?.vehicle;
     if let Some(n) = a.target_panels {
         if !(200..=2_000_000).contains(&n) {
             return Err(input_error(format!(

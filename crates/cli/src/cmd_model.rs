@@ -145,14 +145,7 @@ pub(crate) struct EvalArgs {
     json: bool,
 }
 
-/// Maps a fit-crate error to exit code 2 when it is bad input, 1 otherwise.
-pub(crate) fn fit_error(e: ahv::fit::Error) -> anyhow::Error {
-    if e.is_input_error() || matches!(e, ahv::fit::Error::Io { .. }) {
-        input_error(e.to_string())
-    } else {
-        anyhow::Error::new(e)
-    }
-}
+pub(crate) use ahv::error::fit_error;
 
 pub(crate) fn run(cmd: ModelCommand) -> Result<()> {
     match cmd {

@@ -1,7 +1,7 @@
 //! What the subcommands share: range syntax, atomic writes, JSON on stdout, thread pools,
 //! progress bars (and their hook for library work) and the mapping from errors to exit codes.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
@@ -132,17 +132,9 @@ pub(crate) fn print_text(text: &str) -> Result<()> {
     Ok(())
 }
 
-/// A local rayon pool with `threads` workers (0 or `None`: all cores). Libraries never build the
-/// global pool; the CLI runs its sweeps inside `pool.install(..)`.
-pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads
-        && n > 0
-    {
-        b = b.num_threads(n);
-    }
-    b.build().context("building the thread pool")
-}
+/// A local rayon pool with `threads` workers (`None`: all cores; the library's check). The
+/// CLI never builds the global pool; it runs its sweeps inside `pool.install(..)`.
+pub(crate) use ahv::request::thread_pool;
 
 static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 

@@ -65,6 +65,18 @@ pub enum Error {
 /// `Result` with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
+impl Error {
+    /// Whether the error is bad input: an invalid option, an altitude outside the atmosphere
+    /// and a non-physical inertia are; an LQR design failure, a missing trim, a log that
+    /// cannot be written are not (the front ends: CLI exit code 1, `ahv.AhvError`).
+    pub fn is_input(&self) -> bool {
+        matches!(
+            self,
+            Error::Invalid { .. } | Error::Atmosphere(_) | Error::NonPhysicalInertia { .. }
+        )
+    }
+}
+
 /// Checks that `value` is finite and within `[lo, hi]`.
 /// `v` as messages quote it: exponent form when very small or very large (`5e-324`).
 fn readable(v: f64) -> String {

@@ -78,9 +78,10 @@ impl Error {
         }
     }
 
-    /// True when the error is bad input (parse errors, unknown names, invalid values, bad files):
-    /// the CLI maps these to exit code 2.
-    pub fn is_input_error(&self) -> bool {
-        !matches!(self, Error::Io { .. } | Error::Numerical(_))
+    /// True when the error is bad input (parse errors, unknown names, invalid values, a file
+    /// that cannot be read: the crate reads only files the user names): the CLI maps these to
+    /// exit code 2, the wheel to `ahv.InputError`. A numerical failure is the tool's.
+    pub fn is_input(&self) -> bool {
+        !matches!(self, Error::Numerical(_))
     }
 }

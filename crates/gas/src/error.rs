@@ -21,6 +21,16 @@ pub enum Error {
 /// `Result` with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
+impl Error {
+    /// Whether the error is bad input: always (the crate has no other kind). Every crate's
+    /// error answers the same question, so a front end classifies any of them in one way.
+    pub fn is_input(&self) -> bool {
+        match self {
+            Error::OutOfRange { .. } => true,
+        }
+    }
+}
+
 /// An [`Error::OutOfRange`] for `field = value`, `allowed` in words.
 pub fn out_of_range(field: &'static str, value: f64, allowed: impl Into<String>) -> Error {
     Error::OutOfRange {

@@ -49,3 +49,13 @@ fn join_problems(problems: &[Problem]) -> String {
 
 /// `Result` with this crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Whether the error is bad input: always (an invalid or unparsable configuration, an
+    /// unreadable STL file); the front ends report it as the user's (CLI exit code 2).
+    pub fn is_input(&self) -> bool {
+        match self {
+            Error::Toml(_) | Error::Invalid(_) | Error::Stl(_) => true,
+        }
+    }
+}

@@ -9,7 +9,8 @@ use crate::source::vehicle_of;
 use ahv::aero::MethodLaws;
 use ahv::aero::sweep::{PointInputs, point_report};
 use ahv::aero::vehicle::VehicleSource;
-use ahv::aero::viscous::{AxisymmetricModel, BoundaryLayerModel, ViscousConfig, ViscousInputs};
+use ahv::aero::viscous::ViscousConfig;
+use ahv::request::aero::{self as request, ViscousRequest};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -23,7 +24,7 @@ fn prepare(vehicle: Option<&Bound<'_, PyAny>>) -> PyResult<(VehicleSource, Metho
     Ok((source, laws))
 }
 
-/// The viscous keywords (the CLI's flags, `_` for `-`), as the library's [`ViscousInputs`].
+/// The viscous keywords (the CLI's flags, `_` for `-`), as the library's request.
 struct ViscousKw<'a> {
     boundary_layer: &'a str,
     wall_temperature_k: Option<f64>,
@@ -36,37 +37,21 @@ struct ViscousKw<'a> {
 impl ViscousKw<'_> {
     /// The settings at `altitude_km` (the vehicle's nose radius unless given).
     fn config(&self, source: &VehicleSource, altitude_km: f64) -> PyResult<ViscousConfig> {
-        let boundary_layer = self
-            .boundary_layer
-            .parse::<BoundaryLayerModel>()
-            .map_err(|e| InputError::new_err(format!("boundary_layer {e}")))?;
-        let axisymmetric = self
-            .axisymmetric
-            .parse::<AxisymmetricModel>()
-            .map_err(|e| InputError::new_err(format!("axisymmetric {e}")))?;
-        ViscousInputs {
-            axisymmetric,
-            boundary_layer,
+        ViscousRequest {
+            boundary_layer: self.boundary_layer.to_string(),
             wall_temperature_k: self.wall_temperature_k,
             emissivity: self.emissivity,
             nose_radius_m: self.nose_radius_m,
             transition_re_theta_over_mach: self.transition_re_theta_over_mach,
+            axisymmetric: self.axisymmetric.to_string(),
         }
         .config(altitude_km, Some(source.vehicle().nose_radius_m()))
-        .map_err(aero_error)
+        .map_err(|e| InputError::new_err(e.0))
     }
 }
 
-fn need_altitude<T>(viscous: bool, altitude_km: Option<T>, what: &str) -> PyResult<Option<T>> {
-    match (viscous, altitude_km) {
-        (true, None) => Err(InputError::new_err(format!(
-            "viscous=True needs altitude_km ({what}, 0 to 86 km)"
-        ))),
-        (false, Some(_)) => Err(InputError::new_err(
-            "altitude_km is the viscous model's free stream: give viscous=True",
-        )),
-        (_, a) => Ok(a),
-    }
+fn need_altitude<T>(viscous: bool, altitude_km: Option<T>) -> PyResult<Option<T>> {
+    request::viscous_altitude(viscous, altitude_km).map_err(|e| InputError::new_err(e.0))
 }
 
 /// Panel aerodynamics of a vehicle at one flight condition (as ``ahv aero point --json``).
@@ -115,7 +100,7 @@ fn need_altitude<T>(viscous: bool, altitude_km: Option<T>, what: &str) -> PyResu
 ///     Add the rate derivatives (the CLI's ``--rates``).
 /// rate_step : float, default 1e-4
 ///     Step of the nondimensional rates [1]; the default is
-///     ``ahv::aero::rates::RATE_STEP``, written as a literal so that Python shows it (a test
+///     ``ahv.DEFAULTS["rate_step"]``, written as a literal so that Python shows it (a test
 ///     checks they agree).
 ///
 /// Returns
@@ -147,7 +132,7 @@ fn need_altitude<T>(viscous: bool, altitude_km: Option<T>, what: &str) -> PyResu
 ///     >>> sorted(k for k in r if k.startswith("c_"))[:3]
 ///     ['c_drag', 'c_lift', 'c_pitch']
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4))]
+#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer=request::DEFAULT_BOUNDARY_LAYER, wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=request::DEFAULT_TRANSITION_RE_THETA_OVER_MACH, axisymmetric=request::DEFAULT_AXISYMMETRIC, rates=false, rate_step=request::DEFAULT_RATE_STEP), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
 #[allow(clippy::too_many_arguments)]
 fn aero_point<'py>(
     py: Python<'py>,
@@ -178,7 +163,7 @@ fn aero_point<'py>(
         transition_re_theta_over_mach,
         axisymmetric,
     };
-    let altitude_km = need_altitude(viscous, altitude_km, "the free stream's altitude")?;
+    let altitude_km = need_altitude(viscous, altitude_km)?;
     let cfg = match altitude_km {
         Some(h) => Some((kw.config(&source, h)?, h)),
         None => None,
@@ -265,7 +250,7 @@ fn aero_point<'py>(
 /// ahv.ConfigError
 ///     For an invalid vehicle configuration (every problem, with field, value and range).
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler"))]
+#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=false, altitude_km=None, boundary_layer=request::DEFAULT_BOUNDARY_LAYER, wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=request::DEFAULT_TRANSITION_RE_THETA_OVER_MACH, axisymmetric=request::DEFAULT_AXISYMMETRIC), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=0.0, de1_deg=0.0, de2_deg=0.0, dr_deg=0.0, viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler')")]
 #[allow(clippy::too_many_arguments)]
 fn aero_surface<'py>(
     py: Python<'py>,
@@ -294,10 +279,7 @@ fn aero_surface<'py>(
         transition_re_theta_over_mach,
         axisymmetric,
     };
-    if viscous && altitude_km.is_none() {
-        need_altitude(true, altitude_km, "the free stream's altitude")?;
-    }
-    let h = altitude_km.unwrap_or(30.0);
+    let h = need_altitude(viscous, altitude_km)?.unwrap_or(30.0);
     let cfg = if viscous {
         Some(kw.config(&source, h)?)
     } else {
@@ -365,7 +347,7 @@ fn aero_surface<'py>(
 ///     Add the rate derivatives (the CLI's ``--rates``).
 /// rate_step : float, default 1e-4
 ///     Step of the nondimensional rates [1]; the default is
-///     ``ahv::aero::rates::RATE_STEP``, written as a literal so that Python shows it (a test
+///     ``ahv.DEFAULTS["rate_step"]``, written as a literal so that Python shows it (a test
 ///     checks they agree).
 ///
 /// Returns
@@ -389,7 +371,7 @@ fn aero_surface<'py>(
 /// ahv.ConfigError
 ///     For an invalid vehicle configuration (every problem, with field, value and range).
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer="transition", wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric="mangler", rates=false, rate_step=1e-4), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=[0.0], de1_deg=[0.0], de2_deg=[0.0], dr_deg=[0.0], viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
+#[pyo3(signature = (vehicle=None, *, mach, alpha_deg, beta_deg=vec![0.0], de1_deg=vec![0.0], de2_deg=vec![0.0], dr_deg=vec![0.0], viscous=false, altitude_km=None, boundary_layer=request::DEFAULT_BOUNDARY_LAYER, wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=request::DEFAULT_TRANSITION_RE_THETA_OVER_MACH, axisymmetric=request::DEFAULT_AXISYMMETRIC, rates=false, rate_step=request::DEFAULT_RATE_STEP), text_signature = "(vehicle=None, *, mach, alpha_deg, beta_deg=[0.0], de1_deg=[0.0], de2_deg=[0.0], dr_deg=[0.0], viscous=False, altitude_km=None, boundary_layer='transition', wall_temperature_k=None, emissivity=None, nose_radius_m=None, transition_re_theta_over_mach=200.0, axisymmetric='mangler', rates=False, rate_step=1e-4)")]
 #[allow(clippy::too_many_arguments)]
 fn aero_sweep<'py>(
     py: Python<'py>,
@@ -420,7 +402,7 @@ fn aero_sweep<'py>(
         transition_re_theta_over_mach,
         axisymmetric,
     };
-    let altitudes = need_altitude(viscous, altitude_km, "a list: the free stream's altitudes")?;
+    let altitudes = need_altitude(viscous, altitude_km)?;
     let cfg = match &altitudes {
         Some(alts) => {
             let mut cfg = None;

@@ -9,32 +9,39 @@ use crate::convert::{json_to_py, report_to_py};
 use crate::errors::{AhvError, InputError};
 use crate::fit::PyModel;
 use ahv::dynamics::corridor::{
-    CorridorOptions, CorridorRow, CorridorSummary, EngineOperability, corridor_point_with,
-    corridor_with,
+    CorridorRow, CorridorSummary, EngineOperability, corridor_point_with, corridor_with,
 };
-use ahv::dynamics::eom::{Controls, HeatingModel, State, Vehicle6Dof, VehicleOptions};
+use ahv::dynamics::eom::{Controls, State, Vehicle6Dof};
 use ahv::dynamics::linearize::linearize as lin;
 use ahv::dynamics::lqr::{LqrController, LqrWeights};
 use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS, kinematic_values, state_values};
-use ahv::dynamics::scenario::{Command, StepCommand, TrackingController};
-use ahv::dynamics::simulate::{
-    Gust, InputChannel, InputEvent, InputShape, OpenLoop, Sample, SimOptions, simulate as sim,
-};
+use ahv::dynamics::scenario::{Command, TrackingController};
+use ahv::dynamics::simulate::{InputShape, OpenLoop, Sample, simulate as sim};
 use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
 use ahv::fit::AnyModel;
+use ahv::montecarlo::Dispersion;
+use ahv::pipeline::Control;
+use ahv::request::dynamics::{
+    self as request, ControllerKind, CorridorLimits, DEFAULT_DT_S, DEFAULT_HEATING_MAX_W_M2,
+    DEFAULT_Q_MAX_PA, DEFAULT_RAMP_S, DEFAULT_RATE_HZ, DEFAULT_SEED, DEFAULT_STEP_TIME_S,
+    HeatingKind, SimulateRequest, VehicleRequest,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+/// A refused request option → `InputError` (the library's message, as the CLI prints it).
+fn input(e: ahv::error::InputError) -> PyErr {
+    InputError::new_err(e.0)
+}
+
 /// Maps a dynamics error to the Python exception hierarchy.
 pub(crate) fn dynamics_error(e: ahv::dynamics::Error) -> PyErr {
-    use ahv::dynamics::Error as E;
-    match e {
-        E::Invalid { .. } | E::Atmosphere(_) | E::NonPhysicalInertia { .. } => {
-            InputError::new_err(e.to_string())
-        }
-        other => AhvError::new_err(other.to_string()),
+    if e.is_input() {
+        InputError::new_err(e.to_string())
+    } else {
+        AhvError::new_err(e.to_string())
     }
 }
 
@@ -74,11 +81,13 @@ fn load(
     allow_nonphysical_inertia: bool,
 ) -> PyResult<(AnyModel, Vehicle6Dof)> {
     let m = model_of(model)?;
-    let opts = VehicleOptions {
-        ixz_override_kg_m2: ixz_kg_m2,
+    let opts = VehicleRequest {
+        ixz_kg_m2,
         allow_nonphysical_inertia,
-        ..VehicleOptions::default()
-    };
+        ..VehicleRequest::default()
+    }
+    .options(None)
+    .map_err(input)?;
     let veh = Vehicle6Dof::from_model(&m, &opts).map_err(dynamics_error)?;
     Ok((m, veh))
 }
@@ -236,12 +245,15 @@ fn trim(
 ///     ``nose_radius_m``, default 0.1 m), or ``"vehicle"``: Fay–Riddell at the nose radius
 ///     of ``heating_vehicle``, unless ``nose_radius_m`` is given.
 /// nose_radius_m : float, optional
-///     Nose radius of the stagnation heating [m], > 0.
+///     Nose radius of the stagnation heating [m], 0.0001 to 10 (default 0.1 m; with
+///     ``heating="vehicle"`` the vehicle's).
 /// heating_vehicle : ahv.Vehicle, str, os.PathLike or None, default None
 ///     For ``heating="vehicle"``: a vehicle in any form of ``aero_point`` (``None``: the
 ///     default vehicle).
+/// q_max_pa : float, default 9e4
+///     The dynamic-pressure limit of Eq. 49 [Pa], > 0 (``--q-max-pa``).
 /// heating_max_w_m2 : float, default 7.9e5
-///     The heating limit [W/m²], > 0 (``--heating-max-w-m2``).
+///     The heating limit of Eq. 50 [W/m²], > 0 (``--heating-max-w-m2``).
 ///
 /// Returns
 /// -------
@@ -260,8 +272,8 @@ fn trim(
 ///     For a bad ``model`` argument or file, a bad input (non-finite number, altitude
 ///     outside 0 to 86 km, ...) or a non-physical inertia, naming the field, its value and
 ///     the allowed range.
-///     Also an unknown ``heating``, a ``nose_radius_m`` or ``heating_max_w_m2`` that is not
-///     finite and > 0.
+///     Also an unknown ``heating``, a ``nose_radius_m`` outside 0.0001 to 10 m, a ``q_max_pa``
+///     or ``heating_max_w_m2`` that is not finite and > 0.
 /// ahv.ConfigError
 ///     For an ``engine`` vehicle without a scramjet or with an invalid configuration.
 ///
@@ -271,7 +283,7 @@ fn trim(
 /// ``heating_w_m2`` of ``rows``.
 #[pyfunction]
 #[pyo3(signature = (model, *, speeds_m_s, altitudes_km, check=Vec::new(), engine=None,
-    heating="power-law", nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5), text_signature = "(model, *, speeds_m_s, altitudes_km, check=(), engine=None, heating='power-law', nose_radius_m=None, heating_vehicle=None, heating_max_w_m2=7.9e5)")]
+    heating="power-law", nose_radius_m=None, heating_vehicle=None, q_max_pa=DEFAULT_Q_MAX_PA, heating_max_w_m2=DEFAULT_HEATING_MAX_W_M2), text_signature = "(model, *, speeds_m_s, altitudes_km, check=(), engine=None, heating='power-law', nose_radius_m=None, heating_vehicle=None, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]
 fn corridor(
     py: Python<'_>,
@@ -283,48 +295,30 @@ fn corridor(
     heating: &str,
     nose_radius_m: Option<f64>,
     heating_vehicle: Option<&Bound<'_, PyAny>>,
+    q_max_pa: f64,
     heating_max_w_m2: f64,
 ) -> PyResult<Py<PyAny>> {
     let m = model_of(model)?;
-    if let Some(r) = nose_radius_m
-        && !(r.is_finite() && r > 0.0)
-    {
-        return Err(InputError::new_err(format!(
-            "nose_radius_m {r}: must be a finite value > 0 m"
-        )));
+    let opts = CorridorLimits {
+        q_max_pa,
+        heating_max_w_m2,
     }
-    if !(heating_max_w_m2.is_finite() && heating_max_w_m2 > 0.0) {
-        return Err(InputError::new_err(format!(
-            "heating_max_w_m2 {heating_max_w_m2}: must be a finite value > 0"
-        )));
-    }
-    let rn = nose_radius_m.unwrap_or(0.1);
-    let heating_model = match heating {
-        "power-law" | "power_law" | "eq50" => HeatingModel::default(),
-        "sutton-graves" | "sutton_graves" => HeatingModel::sutton_graves(rn),
-        "fay-riddell" | "fay_riddell" => HeatingModel::fay_riddell(rn),
-        "vehicle" => {
-            let cfg = crate::source::vehicle_of(heating_vehicle, "heating_vehicle")?;
-            let r = nose_radius_m.unwrap_or_else(|| cfg.vehicle.nose_radius_m());
-            if r.is_nan() || r <= 0.0 {
-                return Err(InputError::new_err(format!(
-                    "heating_vehicle: nose_radius_m {r}: must be > 0 m for the stagnation \
-                     heating (or give nose_radius_m)"
-                )));
-            }
-            HeatingModel::fay_riddell(r)
-        }
-        other => {
-            return Err(InputError::new_err(format!(
-                "heating {other:?}: expected \"power-law\" (\"eq50\"), \"sutton-graves\", \
-                 \"fay-riddell\" or \"vehicle\""
-            )));
-        }
+    .options()
+    .map_err(input)?;
+    let req = VehicleRequest {
+        heating: heating.parse().map_err(input)?,
+        nose_radius_m,
+        ..VehicleRequest::default()
     };
-    let vopts = VehicleOptions {
-        heating: heating_model,
-        ..VehicleOptions::default()
+    let vehicle_nose_radius_m = match req.heating {
+        HeatingKind::Vehicle => Some(
+            crate::source::vehicle_of(heating_vehicle, "heating_vehicle")?
+                .vehicle
+                .nose_radius_m(),
+        ),
+        _ => None,
     };
+    let vopts = req.options(vehicle_nose_radius_m).map_err(input)?;
     let veh = Vehicle6Dof::from_model(&m, &vopts).map_err(dynamics_error)?;
     // `engine`: None (Eq. 48 is the model's Mach range), True (the default vehicle's scramjet)
     // or a vehicle TOML text (its scramjet), as `ahv corridor --engine default|FILE`.
@@ -342,10 +336,6 @@ fn corridor(
     let op = engine.map(ahv::operability::ScramjetOperability);
     let op_dyn = op.as_ref().map(|e| e as &dyn EngineOperability);
     let alts: Vec<f64> = altitudes_km.iter().map(|h| h * 1000.0).collect();
-    let opts = CorridorOptions {
-        heating_max_w_m2,
-        ..CorridorOptions::default()
-    };
     let (cells, checks) = py
         .detach(|| -> ahv::dynamics::Result<_> {
             let cells = corridor_with(&veh, &m, &speeds_m_s, &alts, &opts, op_dyn)?;
@@ -466,51 +456,6 @@ fn state_dict<'py>(
     Ok(d)
 }
 
-/// One entry of `steps` or `doublets`: `(channel, start_s, duration_s, amplitude)` with the
-/// CLI's channels (`de`, `da`, `de1`, `de2`, `dr`, `phi`) and the amplitude in degrees (δT
-/// units for `phi`), as `ahv simulate --step de:1:0.5:0.2`.
-fn input_event(
-    (channel, start_s, duration_s, amplitude): (String, f64, f64, f64),
-    shape: InputShape,
-    what: &str,
-) -> PyResult<InputEvent> {
-    let channel = match channel.as_str() {
-        "de" => InputChannel::De,
-        "da" => InputChannel::Da,
-        "de1" => InputChannel::De1,
-        "de2" => InputChannel::De2,
-        "dr" => InputChannel::Dr,
-        "phi" => InputChannel::Phi,
-        other => {
-            return Err(InputError::new_err(format!(
-                "{what} channel {other:?}: expected de, da, de1, de2, dr or phi"
-            )));
-        }
-    };
-    for (f, v) in [
-        ("start_s", start_s),
-        ("duration_s", duration_s),
-        ("amplitude", amplitude),
-    ] {
-        if !v.is_finite() {
-            return Err(InputError::new_err(format!(
-                "{what} {f} = {v}: expected a finite number"
-            )));
-        }
-    }
-    Ok(InputEvent {
-        channel,
-        shape,
-        start_s,
-        duration_s,
-        amplitude: if channel == InputChannel::Phi {
-            amplitude
-        } else {
-            amplitude.to_radians()
-        },
-    })
-}
-
 /// Simulation of a model from its level trim, as ``ahv simulate --json``.
 ///
 /// Six-degree-of-freedom flight from the trim at ``speed_m_s``, ``altitude_km``, closed by
@@ -609,7 +554,7 @@ fn input_event(
 /// ``controller(t_s, state) -> controls`` takes it for each call; an exception raised by
 /// the controller ends the run and is raised (no sample of the run is returned).
 #[pyfunction]
-#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5), text_signature = "(model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=(), steps=(), doublets=(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=DEFAULT_DT_S, rate_hz=DEFAULT_RATE_HZ, altitude_step_m=None, speed_step_m_s=None, step_time_s=DEFAULT_STEP_TIME_S, ramp_s=DEFAULT_RAMP_S, gusts=Vec::new(), steps=Vec::new(), doublets=Vec::new(), monte_carlo=None, seed=DEFAULT_SEED, sigma_lift=Dispersion::DEFAULT.c_lift, sigma_drag=Dispersion::DEFAULT.c_drag, sigma_thrust=Dispersion::DEFAULT.c_thrust, sigma_pitch=Dispersion::DEFAULT.c_pitch, q_max_pa=DEFAULT_Q_MAX_PA, heating_max_w_m2=DEFAULT_HEATING_MAX_W_M2), text_signature = "(model, *, speed_m_s, altitude_km, duration_s, controller=None, mcap_path=None, dt_s=1e-3, rate_hz=50.0, altitude_step_m=None, speed_step_m_s=None, step_time_s=5.0, ramp_s=20.0, gusts=(), steps=(), doublets=(), monte_carlo=None, seed=1, sigma_lift=0.05, sigma_drag=0.05, sigma_thrust=0.05, sigma_pitch=2e-4, q_max_pa=9e4, heating_max_w_m2=7.9e5)")]
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,
@@ -639,28 +584,50 @@ fn simulate(
 ) -> PyResult<Py<PyAny>> {
     // `controller`: None or "lqr" (the built-in LQR), "none" (open loop at the trim controls)
     // or a callable.
-    let (open_loop, controller) = match controller {
-        Some(c) if c.bind(py).is_instance_of::<PyString>() => {
-            match c.bind(py).extract::<String>()?.as_str() {
-                "none" => (true, None),
-                "lqr" => (false, None),
-                other => {
-                    return Err(InputError::new_err(format!(
-                        "controller {other:?}: expected \"lqr\" (built in, as None), \"none\" \
-                         (open loop at the trim controls) or a callable (t_s, state) -> controls"
-                    )));
-                }
-            }
-        }
-        c => (false, c),
+    let (kind, controller) = match controller {
+        Some(c) if c.bind(py).is_instance_of::<PyString>() => (
+            c.bind(py).extract::<String>()?.parse().map_err(input)?,
+            None,
+        ),
+        Some(c) => (ControllerKind::External, Some(c)),
+        None => (ControllerKind::Lqr, None),
     };
-    let mut inputs = Vec::new();
-    for e in steps {
-        inputs.push(input_event(e, InputShape::Step, "steps")?);
+    let mut req = SimulateRequest {
+        duration_s,
+        dt_s,
+        rate_hz,
+        controller: kind,
+        inputs: Vec::new(),
+        gusts: Vec::new(),
+        altitude_step_m,
+        speed_step_m_s,
+        step_time_s,
+        ramp_s,
+        q_max_pa,
+        heating_max_w_m2,
+        monte_carlo,
+        seed,
+        sigma: Dispersion {
+            c_lift: sigma_lift,
+            c_drag: sigma_drag,
+            c_thrust: sigma_thrust,
+            c_pitch: sigma_pitch,
+        },
+    };
+    for (shape, list) in [(InputShape::Step, steps), (InputShape::Doublet, doublets)] {
+        for (ch, start_s, duration_s, amplitude) in list {
+            req.inputs.push(
+                request::input_event(&ch, shape, start_s, duration_s, amplitude).map_err(input)?,
+            );
+        }
     }
-    for e in doublets {
-        inputs.push(input_event(e, InputShape::Doublet, "doublets")?);
+    for (start_s, duration_s, amplitude_m_s) in gusts {
+        req.gusts
+            .push(request::gust(start_s, duration_s, amplitude_m_s).map_err(input)?);
     }
+    req.validate().map_err(input)?;
+    let control = req.control().map_err(input)?;
+    let open_loop = control == Some(Control::None);
     let (m, veh) = load(model, None, false)?;
     let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
     let (Some(x0), Some(u0)) = (t.state, t.controls) else {
@@ -669,44 +636,16 @@ fn simulate(
             t.status.as_str()
         )));
     };
-    let tracking = if altitude_step_m.is_some() || speed_step_m_s.is_some() {
-        if controller.is_some() || open_loop {
-            return Err(InputError::new_err(
-                "altitude_step_m / speed_step_m_s: a commanded step is tracked by the built-in \
-                 LQR (controller=None or \"lqr\")",
-            ));
-        }
-        let cmd = StepCommand {
-            altitude_step_m: altitude_step_m.unwrap_or(0.0),
-            speed_step_m_s: speed_step_m_s.unwrap_or(0.0),
-            step_time_s,
-            ramp_s,
-        };
-        Some(
+    let tracking = match control {
+        Some(Control::Track(cmd)) => Some(
             py.detach(|| TrackingController::design(&veh, &m, &t, cmd, &LqrWeights::default()))
                 .map_err(dynamics_error)?,
-        )
-    } else {
-        None
+        ),
+        _ => None,
     };
     let commands = tracking.clone();
     let mut command_rows: Vec<Command> = Vec::new();
-    let opts = SimOptions {
-        duration_s,
-        dt_s,
-        log_rate_hz: rate_hz,
-        inputs,
-        gusts: gusts
-            .iter()
-            .map(|&(start_s, duration_s, amplitude_m_s)| Gust {
-                start_s,
-                duration_s,
-                amplitude_m_s,
-            })
-            .collect(),
-        q_max_pa,
-        heating_max_w_m2,
-    };
+    let opts = req.sim_options();
     let py_err: Mutex<Option<PyErr>> = Mutex::new(None);
     let mut rows: Vec<[f64; 30]> = Vec::new();
     let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &Default::default())
@@ -823,39 +762,11 @@ fn simulate(
         samples.append(d)?;
     }
     out.set_item("history", samples)?;
-    if let Some(runs) = monte_carlo {
-        use ahv::pipeline::Control;
-        let control = match &tracking {
-            Some(_) => Control::Track(StepCommand {
-                altitude_step_m: altitude_step_m.unwrap_or(0.0),
-                speed_step_m_s: speed_step_m_s.unwrap_or(0.0),
-                step_time_s,
-                ramp_s,
-            }),
-            None if open_loop => Control::None,
-            None if controller.is_none() => Control::Lqr,
-            None => {
-                return Err(InputError::new_err(
-                    "monte_carlo: the runs fly the built-in controller (controller=None)",
-                ));
-            }
-        };
+    if let Some(mc_opts) = req.monte_carlo_options().map_err(input)? {
         let flight = ahv::pipeline::FlightModel {
             model: m.clone(),
             vehicle: veh,
             engine: None,
-        };
-        let mc_opts = ahv::montecarlo::MonteCarloOptions {
-            runs,
-            seed,
-            sigma: ahv::montecarlo::Dispersion {
-                c_lift: sigma_lift,
-                c_drag: sigma_drag,
-                c_thrust: sigma_thrust,
-                c_pitch: sigma_pitch,
-            },
-            control,
-            sim: opts.clone(),
         };
         let (report, _) = py
             .detach(|| ahv::montecarlo::monte_carlo(&flight, &t, &mc_opts, false))

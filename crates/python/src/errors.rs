@@ -56,7 +56,7 @@ pub(crate) fn geometry_error(e: ahv::geometry::Error) -> PyErr {
 
 /// Maps an `ahv-fit` error: bad input (terms, values, files) → `InputError`, the rest → `AhvError`.
 pub(crate) fn fit_error(e: ahv::fit::Error) -> PyErr {
-    if e.is_input_error() {
+    if e.is_input() {
         InputError::new_err(e.to_string())
     } else {
         AhvError::new_err(e.to_string())
@@ -76,7 +76,8 @@ pub(crate) fn aero_error(e: ahv::aero::Error) -> PyErr {
 pub(crate) fn scramjet_error(e: ahv::scramjet::Error) -> PyErr {
     match e {
         ahv::scramjet::Error::Config(_) => ConfigError::new_err(e.to_string()),
-        _ => InputError::new_err(e.to_string()),
+        e if e.is_input() => InputError::new_err(e.to_string()),
+        e => AhvError::new_err(e.to_string()),
     }
 }
 

@@ -33,6 +33,12 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 #[pymodule]
 fn _ahv(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The front ends' option defaults, from the library's one list (`ahv::request::defaults`).
+    let defaults = pyo3::types::PyDict::new(m.py());
+    for (name, v) in ahv::request::defaults() {
+        defaults.set_item(name, convert::json_to_py(m.py(), &v)?)?;
+    }
+    m.add("DEFAULTS", defaults)?;
     errors::register(m)?;
     gas::register(m)?;
     thermo::register(m)?;

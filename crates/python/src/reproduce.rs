@@ -17,14 +17,15 @@ use std::path::PathBuf;
 /// out : str or os.PathLike
 ///     The output folder (created; an existing file there is an error).
 /// preset : str or None, optional
-///     ``"paper"`` (the default vehicle, the whole paper) or ``"winged-cone"`` (NASA
-///     TM-102610: aerodynamics only, with the TM's comparison).
+///     ``"paper"`` or ``"winged-cone"`` (NASA TM-102610: aerodynamics only, with the TM's
+///     comparison); ``None`` (the default, as without ``--preset``): the paper's vehicle, or
+///     ``config``.
 /// quick : bool, optional
 ///     The coarse grids (about 2 s in release) instead of the paper's (about 12 s).
 /// config : str or os.PathLike or None, optional
-///     A vehicle configuration file instead of a preset (leave ``preset`` at ``"paper"``).
+///     A vehicle configuration file instead of a preset (not with ``preset``).
 /// threads : int or None, optional
-///     Worker threads (default: every core); the files do not depend on it.
+///     Worker threads, 1 to 1024 (default: every core); the files do not depend on it.
 ///
 /// Returns
 /// -------
@@ -36,29 +37,29 @@ use std::path::PathBuf;
 /// Raises
 /// ------
 /// InputError
-///     An unknown preset, an unreadable configuration, ``out`` a file.
+///     An unknown preset, both ``preset`` and ``config``, an unreadable configuration,
+///     ``threads`` outside 1 to 1024, ``out`` a file.
 /// AhvError
 ///     A failed step (the message names it).
 #[pyfunction]
-#[pyo3(signature = (out, preset="paper", quick=false, config=None, threads=None))]
+#[pyo3(signature = (out, preset=None, quick=false, config=None, threads=None))]
 fn reproduce<'py>(
     py: Python<'py>,
     out: PathBuf,
     preset: Option<&str>,
     quick: bool,
     config: Option<PathBuf>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    // `preset="paper"` is the default: with a configuration file the file is the vehicle.
-    let preset = match (preset, &config) {
-        (Some("paper"), Some(_)) => None,
-        (p, _) => p.map(str::to_string),
-    };
+    let threads = threads
+        .map(ahv::request::check_threads)
+        .transpose()
+        .map_err(|e| InputError::new_err(e.0))?;
     let req = ahv::reproduce::ReproduceRequest {
         out,
         quick,
         config,
-        preset,
+        preset: preset.map(str::to_string),
         threads,
     };
     let r = py

@@ -17,20 +17,12 @@ fn plan(text: &str) -> PyResult<Study> {
     Study::from_plan_json(text).map_err(study_error)
 }
 
-/// Most threads of a chunk's pool.
-const MAX_THREADS: i64 = 1024;
-
 /// The local rayon pool of `threads` threads this process built last (reused while the count
 /// stays the same: a Dask worker's tasks share one pool of the worker's thread count).
 static POOL: Mutex<Option<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(None);
 
 fn pool(threads: i64) -> PyResult<Arc<rayon::ThreadPool>> {
-    if !(1..=MAX_THREADS).contains(&threads) {
-        return Err(InputError::new_err(format!(
-            "threads: {threads} (allowed: 1 to {MAX_THREADS}, or None for every core)"
-        )));
-    }
-    let n = threads as usize;
+    let n = ahv::request::check_threads(threads).map_err(|e| InputError::new_err(e.0))?;
     let mut last = POOL.lock().unwrap_or_else(PoisonError::into_inner);
     if let Some((m, p)) = last.as_ref()
         && *m == n

@@ -62,3 +62,14 @@ fn join(p: &[Problem]) -> String {
 
 /// Result with the crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Whether the error is bad input: a configuration, a flight state or an altitude out of
+    /// range are; a gas relation refusing arguments the chain validated is the tool's fault.
+    pub fn is_input(&self) -> bool {
+        match self {
+            Error::Config(_) | Error::Input(_) | Error::Atmosphere(_) => true,
+            Error::Gas(_) => false,
+        }
+    }
+}

@@ -6,7 +6,7 @@ with the same numbers as the ``ahv`` command line. Angles are in degrees at this
 """
 
 from ahv._ahv import *  # noqa: F401,F403
-from ahv._ahv import AhvError, ConfigError, InputError, __version__
+from ahv._ahv import DEFAULTS, AhvError, ConfigError, InputError, __version__
 from ahv._ahv import Model, constrained_lstsq, design_matrix, fit, fit_terms, fit_with_report, lstsq
 from ahv._ahv import atmosphere, corridor, linearize, simulate, trim
 from ahv import study  # noqa: E402  (design studies, pure Python on the extension)
@@ -17,6 +17,7 @@ __all__ = [
     "AhvError",
     "ConfigError",
     "InputError",
+    "DEFAULTS",
     "__version__",
     # --- gas ---
     "oblique_shock",

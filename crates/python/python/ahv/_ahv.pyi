@@ -10,9 +10,10 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+DEFAULTS: dict[str, Any]
 # pyo3 lists every registered name in the module's `__all__`, and stubtest compares that list
 # with this one: each area's section below extends it with the names it defines.
-__all__ = ["AhvError", "ConfigError", "InputError", "__version__"]
+__all__ = ["AhvError", "ConfigError", "InputError", "DEFAULTS", "__version__"]
 
 class AhvError(Exception): ...
 class ConfigError(AhvError): ...
@@ -230,6 +231,7 @@ def corridor(
     heating: str = "power-law",
     nose_radius_m: float | None = None,
     heating_vehicle: Vehicle | str | PathLike[str] | None = None,
+    q_max_pa: float = 90000.0,
     heating_max_w_m2: float = 790000.0,
 ) -> dict[str, Any]:
     """The keys of `ahv corridor --json` (cells, inside, constraints, checks) without the CLI's
@@ -427,7 +429,7 @@ __all__ += ["reproduce"]
 
 def reproduce(
     out: str | PathLike[str],
-    preset: str | None = "paper",
+    preset: str | None = None,
     quick: bool = False,
     config: str | PathLike[str] | None = None,
     threads: int | None = None,
