@@ -28,10 +28,6 @@ const CRATES: [&str; 9] = [
 const KNOWN: &[(&str, &[&str])] = &[
     ("src", &["pipeline", "study"]),
     (
-        "crates/geometry/src",
-        &["components", "config", "mesh", "vehicle"],
-    ),
-    (
         "crates/aero/src",
         &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
     ),

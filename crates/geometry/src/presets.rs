@@ -3,9 +3,10 @@
 //! 1990, Table I and Figure 1: [`WINGED_CONE_TOML`]).
 //!
 //! Each preset is data: a commented `[vehicle]` TOML section that parses to a
-//! [`VehicleConfig`]. The paper's vehicle is the parametric builder of [`crate::mesh`] (its
-//! forebody ramps, engine box, afterbody, wings and tail are its fixed components); the
-//! winged-cone is a `[[vehicle.components]]` list ([`crate::components`]).
+//! [`VehicleConfig`]. The paper's vehicle is the parametric builder of
+//! [`crate::Vehicle::mesh`] (its forebody ramps, engine box, afterbody, wings and tail are its
+//! fixed components); the winged-cone is a `[[vehicle.components]]` list
+//! ([`crate::components`]).
 
 use crate::config::{DEFAULT_TOML, VehicleConfig};
 use crate::error::Result;
