@@ -28,10 +28,6 @@ const CRATES: [&str; 9] = [
 const KNOWN: &[(&str, &[&str])] = &[
     ("src", &["pipeline", "study"]),
     (
-        "crates/aero/src",
-        &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
-    ),
-    (
         "crates/fit/src",
         &[
             "fitset", "kernel", "model", "model2", "paper", "program", "rates", "terms",

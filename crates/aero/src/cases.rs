@@ -29,7 +29,7 @@ impl CaseMesh {
     }
 }
 
-impl crate::sweep::MeshSource for CaseMesh {
+impl crate::source::MeshSource for CaseMesh {
     fn reference(&self) -> RefGeometry {
         self.reference
     }
@@ -37,15 +37,15 @@ impl crate::sweep::MeshSource for CaseMesh {
     /// Every part as a fixed airframe component (deflections are ignored).
     fn components(
         &self,
-        _d: &crate::sweep::Deflections,
-    ) -> crate::error::Result<Vec<crate::sweep::ComponentPanels>> {
+        _d: &ahv_geometry::mesh::Deflections,
+    ) -> crate::error::Result<Vec<crate::source::ComponentPanels>> {
         Ok(self
             .parts
             .iter()
-            .map(|(name, panels)| crate::sweep::ComponentPanels {
+            .map(|(name, panels)| crate::source::ComponentPanels {
                 name: name.clone(),
-                moves: crate::sweep::Moves::Fixed,
-                kind: crate::sweep::PartKind::Airframe,
+                moves: crate::source::Moves::Fixed,
+                kind: crate::source::PartKind::Airframe,
                 panels: panels.clone(),
                 equivalent_length: None,
             })
@@ -268,7 +268,7 @@ fn thin_plate(
     out
 }
 
-impl crate::sweep::MeshSource for ToyVehicle {
+impl crate::source::MeshSource for ToyVehicle {
     fn reference(&self) -> RefGeometry {
         RefGeometry {
             s_m2: 1.0,
@@ -280,9 +280,9 @@ impl crate::sweep::MeshSource for ToyVehicle {
 
     fn components(
         &self,
-        d: &crate::sweep::Deflections,
-    ) -> crate::error::Result<Vec<crate::sweep::ComponentPanels>> {
-        use crate::sweep::{ComponentPanels, Moves, PartKind};
+        d: &ahv_geometry::mesh::Deflections,
+    ) -> crate::error::Result<Vec<crate::source::ComponentPanels>> {
+        use crate::source::{ComponentPanels, Moves, PartKind};
         let n = self.n.max(1);
         let body = cone(8f64.to_radians(), 4.0, 2 * n, 4 * n);
         let mut parts = body.parts.into_iter();

@@ -8,8 +8,9 @@
 
 use crate::error::{Error, Result};
 use crate::kernel::{GroupSums, PanelSet};
+use crate::laws::PressureLaws;
 use crate::methods::{MachConstants, Method, pressure_coefficient_sin};
-use crate::sweep::{PartKind, PressureLaws};
+use crate::source::PartKind;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 

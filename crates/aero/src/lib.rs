@@ -36,13 +36,19 @@ pub mod coefficients;
 pub mod config;
 pub mod error;
 pub mod kernel;
+mod laws;
+mod mangler;
 pub mod methods;
+mod point;
 pub mod rates;
+mod report;
+mod source;
 pub mod surface;
 pub mod sweep;
 pub mod tm102610;
 pub mod vehicle;
 pub mod viscous;
+mod viscous_config;
 
 pub use nalgebra;
 

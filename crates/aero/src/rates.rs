@@ -18,7 +18,7 @@
 //! The derivatives are central differences in each non-dimensional rate,
 //! ∂C/∂q̂ = (C(+h) − C(−h))/2h, per component in component order (exactly additive, as the
 //! coefficients are), then in wind axes at the point's α and β with
-//! [`Coefficients::from_body`]. The step [`RATE_STEP`] = 1e-4 turns a panel at distance d from
+//! [`Coefficients::from_body`](crate::Coefficients::from_body). The step [`RATE_STEP`] = 1e-4 turns a panel at distance d from
 //! the moment reference by 2·1e-4·d/c (or d/b) rad: 1.4e-3 rad at the nose of the paper vehicle
 //! (c = 0.373 m, nose 2.6 m ahead of the centre of mass), 2.5e-4 rad on the winged-cone; a
 //! flight rate of 0.05 rad/s is q̂ ≈ 5e-6 on the former. With Newtonian pressures every windward panel's
@@ -39,11 +39,16 @@
 //! damping comes from its windward side only. Viscous points and sweeps differentiate the
 //! pressures only ([`crate::viscous::ViscousLaws`]).
 
-use crate::coefficients::{Coefficients, Condition};
+use crate::coefficients::Condition;
 use crate::error::{Error, Result};
 use crate::kernel::{BodySums, PanelSet, velocity_direction_geometry};
-use crate::sweep::{AeroPointReport, Deflections, MeshSource, PreparedState, PressureLaws};
-use serde::Serialize;
+use crate::laws::PressureLaws;
+use crate::point::PreparedState;
+use crate::report::AeroPointReport;
+use crate::source::MeshSource;
+use ahv_geometry::mesh::Deflections;
+
+pub use crate::report::RateDerivatives;
 
 /// The default central-difference step in each non-dimensional rate.
 pub const RATE_STEP: f64 = 1e-4;
@@ -99,126 +104,6 @@ pub fn group_rate_sums<L: PressureLaws>(
 pub fn add_rate_sums(a: &mut [BodySums; 3], b: &[BodySums; 3]) {
     for (x, y) in a.iter_mut().zip(b) {
         x.add(y);
-    }
-}
-
-/// The rate derivatives of the six coefficients (per unit non-dimensional rate, i.e. per
-/// radian of p̂, q̂, r̂): `c_pitch_q` is C_m,q, `c_roll_p` C_l,p, `c_yaw_r` C_n,r, the others
-/// the cross terms. Serializes flat (`rate_step`, `c_lift_p`, ..., `c_yaw_r`): the keys that
-/// `ahv aero point --rates --json` adds and the columns of `ahv aero sweep --rates`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct RateDerivatives {
-    /// The central-difference step in each non-dimensional rate.
-    pub rate_step: f64,
-    /// ∂C_L (wind axes, + up)/∂p̂ = p b/2V [1/rad].
-    pub c_lift_p: f64,
-    /// ∂C_L (wind axes, + up)/∂q̂ = q c/2V [1/rad].
-    pub c_lift_q: f64,
-    /// ∂C_L (wind axes, + up)/∂r̂ = r b/2V [1/rad].
-    pub c_lift_r: f64,
-    /// ∂C_D (wind axes)/∂p̂ = p b/2V [1/rad].
-    pub c_drag_p: f64,
-    /// ∂C_D (wind axes)/∂q̂ = q c/2V [1/rad].
-    pub c_drag_q: f64,
-    /// ∂C_D (wind axes)/∂r̂ = r b/2V [1/rad].
-    pub c_drag_r: f64,
-    /// ∂C_side (wind axes, + starboard)/∂p̂ = p b/2V [1/rad].
-    pub c_side_p: f64,
-    /// ∂C_side (wind axes, + starboard)/∂q̂ = q c/2V [1/rad].
-    pub c_side_q: f64,
-    /// ∂C_side (wind axes, + starboard)/∂r̂ = r b/2V [1/rad].
-    pub c_side_r: f64,
-    /// ∂C_l (body x, on b)/∂p̂ = p b/2V [1/rad].
-    pub c_roll_p: f64,
-    /// ∂C_l (body x, on b)/∂q̂ = q c/2V [1/rad].
-    pub c_roll_q: f64,
-    /// ∂C_l (body x, on b)/∂r̂ = r b/2V [1/rad].
-    pub c_roll_r: f64,
-    /// ∂C_m (body y, on c)/∂p̂ = p b/2V [1/rad].
-    pub c_pitch_p: f64,
-    /// ∂C_m (body y, on c)/∂q̂ = q c/2V [1/rad].
-    pub c_pitch_q: f64,
-    /// ∂C_m (body y, on c)/∂r̂ = r b/2V [1/rad].
-    pub c_pitch_r: f64,
-    /// ∂C_n (body z, on b)/∂p̂ = p b/2V [1/rad].
-    pub c_yaw_p: f64,
-    /// ∂C_n (body z, on b)/∂q̂ = q c/2V [1/rad].
-    pub c_yaw_q: f64,
-    /// ∂C_n (body z, on b)/∂r̂ = r b/2V [1/rad].
-    pub c_yaw_r: f64,
-}
-
-impl RateDerivatives {
-    /// The names of [`values`](Self::values): the JSON keys and CSV columns.
-    pub const NAMES: [&'static str; 18] = [
-        "c_lift_p",
-        "c_lift_q",
-        "c_lift_r",
-        "c_drag_p",
-        "c_drag_q",
-        "c_drag_r",
-        "c_side_p",
-        "c_side_q",
-        "c_side_r",
-        "c_roll_p",
-        "c_roll_q",
-        "c_roll_r",
-        "c_pitch_p",
-        "c_pitch_q",
-        "c_pitch_r",
-        "c_yaw_p",
-        "c_yaw_q",
-        "c_yaw_r",
-    ];
-
-    /// From the body-axis derivative sums (p̂, q̂, r̂) at α, β.
-    pub fn from_body(d: &[BodySums; 3], alpha_rad: f64, beta_rad: f64, step: f64) -> Self {
-        let c = d.map(|s| Coefficients::from_body(&s, alpha_rad, beta_rad));
-        RateDerivatives {
-            rate_step: step,
-            c_lift_p: c[0].c_lift,
-            c_lift_q: c[1].c_lift,
-            c_lift_r: c[2].c_lift,
-            c_drag_p: c[0].c_drag,
-            c_drag_q: c[1].c_drag,
-            c_drag_r: c[2].c_drag,
-            c_side_p: c[0].c_side,
-            c_side_q: c[1].c_side,
-            c_side_r: c[2].c_side,
-            c_roll_p: c[0].c_roll,
-            c_roll_q: c[1].c_roll,
-            c_roll_r: c[2].c_roll,
-            c_pitch_p: c[0].c_pitch,
-            c_pitch_q: c[1].c_pitch,
-            c_pitch_r: c[2].c_pitch,
-            c_yaw_p: c[0].c_yaw,
-            c_yaw_q: c[1].c_yaw,
-            c_yaw_r: c[2].c_yaw,
-        }
-    }
-
-    /// The eighteen derivatives in [`NAMES`](Self::NAMES) order.
-    pub fn values(&self) -> [f64; 18] {
-        [
-            self.c_lift_p,
-            self.c_lift_q,
-            self.c_lift_r,
-            self.c_drag_p,
-            self.c_drag_q,
-            self.c_drag_r,
-            self.c_side_p,
-            self.c_side_q,
-            self.c_side_r,
-            self.c_roll_p,
-            self.c_roll_q,
-            self.c_roll_r,
-            self.c_pitch_p,
-            self.c_pitch_q,
-            self.c_pitch_r,
-            self.c_yaw_p,
-            self.c_yaw_q,
-            self.c_yaw_r,
-        ]
     }
 }
 

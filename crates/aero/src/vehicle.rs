@@ -11,7 +11,7 @@ use crate::config::{AeroConfig, MethodLaws, SideMethods};
 use crate::error::{Error, Result};
 use crate::kernel::{EquivalentLength, PanelInput, RefGeometry};
 use crate::methods::Method;
-use crate::sweep::{ComponentPanels, DeflectionsRad, MeshSource, Moves, PartKind, SurfaceMesh};
+use crate::source::{ComponentPanels, DeflectionsRad, MeshSource, Moves, PartKind, SurfaceMesh};
 use ahv_geometry::Vehicle;
 use ahv_geometry::mesh::{ComponentKind, ControlSurface, Deflections, Mesh, System};
 use std::collections::BTreeMap;
@@ -84,7 +84,7 @@ fn aero_components(mesh: &Mesh) -> Vec<ComponentPanels> {
                 let x = p.centroid_m.x - profile.nose_m().x;
                 let k = *at_station
                     .entry((p.patch, x.to_bits()))
-                    .or_insert_with(|| crate::viscous::equivalent_length(profile, x));
+                    .or_insert_with(|| crate::mangler::equivalent_length(profile, x));
                 c.equivalent_length
                     .get_or_insert_with(|| vec![flat; c.panels.len()])
                     .push(k);
