@@ -39,7 +39,8 @@
 //! so the tables agree with the direct formulas ([`cp_direct`]) to 1e-5 relative (tested).
 //! A panel evaluation is then a few compares, at most one `sqrt`, and one cubic; no allocation.
 //! Dahlem–Buck below 2.265° (where Cp ∝ δ^{2+n} ≈ δ^0.48) and the slender-cone branch of the
-//! HABP cone (Cp ∝ δ² ln δ) use the exponent-split [`PowTable`] / [`ahv_gas::table::LnTable`]
+//! HABP cone (Cp ∝ δ² ln δ) use the exponent-split [`ahv_gas::table::PowTable`] /
+//! [`ahv_gas::table::LnTable`]
 //! and a series, not `powf`/`ln` (tested to 1e−10 relative against the direct forms); only the
 //! rarely used Van Dyke and ACM forms evaluate transcendental functions per panel. The panel
 //! loop ([`MethodLaws`](crate::MethodLaws)) runs with the common method pairs as constants, and
@@ -52,61 +53,129 @@
 //! **Dahlem–Buck pitfall** (§4.1): Tudat codes the bracket as (1 + sin(4δ^{0.75})), a misreading
 //! of (sin 4δ)^{−3/4}; this module follows HABP/PDAS (tested: 0.08127 at M 6, 10°, not Tudat's
 //! 0.0890).
+//!
+//! ## One file per family
+//! Each family of laws is a file of this module: `newtonian.rs`, `dahlem_buck.rs`,
+//! `tangent_wedge.rs`, `tangent_cone.rs`, `van_dyke.rs`, `prandtl_meyer.rs`, `acm.rs` and
+//! `base.rs` (the constant pressures); `table.rs` holds the tabulation in sin δ they share. A law is a unit type implementing the module's per-panel `PanelLaw` trait (its Cp
+//! from s = sin δ on its own side, and optionally the direct form its table is tested against);
+//! a family with per-Mach constants or tables keeps them in a `Tables` struct of its file, one
+//! field of [`MachConstants`]. The [`Method`] enum, its names, sides, [`Method::ALL`] and the
+//! dispatch of [`pressure_coefficient_sin`] and [`cp_direct`] are generated from one list in
+//! this file (`methods!`), so a new method is its law in a family file plus one entry there.
+//! The laws reach the panel loop through [`MethodLaws`](crate::MethodLaws), the
+//! [`PressureLaws`](crate::sweep::PressureLaws) of the configured methods.
 
-use ahv_gas::cone::{ConeTable, SlenderCone, slender_cone_cp};
+mod acm;
+mod base;
+mod dahlem_buck;
+mod newtonian;
+mod prandtl_meyer;
+mod table;
+mod tangent_cone;
+mod tangent_wedge;
+mod van_dyke;
+
+pub use dahlem_buck::dahlem_buck_mach_correction;
+pub use tangent_cone::habp_cone;
+
+use ahv_gas::cone::ConeTable;
 use ahv_gas::normal_shock::cp_max;
-use ahv_gas::oblique_shock::{ShockStatus, oblique_shock, theta_max};
-use ahv_gas::prandtl_meyer::{expand_unchecked, nu, nu_max};
-use ahv_gas::table::{PowTable, UniformCubic};
+use ahv_gas::prandtl_meyer::nu;
 use ahv_gas::{Error, check_gamma, out_of_range};
-use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 use std::str::FromStr;
-use std::sync::OnceLock;
 
-/// A local-inclination pressure method (serde and CLI names in kebab-case, see the module doc).
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
-)]
-#[serde(rename_all = "kebab-case")]
-#[non_exhaustive]
-pub enum Method {
+/// Generates [`Method`] (variants with their docs), [`Method::ALL`], [`Method::name`],
+/// [`Method::applies_to`] and the per-method dispatch to the laws from one list: per method its
+/// doc, variant, serde / CLI name (the variant in kebab-case), [`Side`] and law.
+macro_rules! methods {
+    ($($(#[$doc:meta])* $variant:ident = $name:literal, $side:ident, $law:expr;)*) => {
+        /// A local-inclination pressure method (serde and CLI names in kebab-case, see the
+        /// module doc).
+        #[derive(
+            Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord,
+            serde::Serialize, serde::Deserialize,
+        )]
+        #[serde(rename_all = "kebab-case")]
+        #[non_exhaustive]
+        pub enum Method {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Method {
+            /// Every method, in declaration order.
+            pub const ALL: [Method; [$($name),*].len()] = [$(Method::$variant),*];
+
+            /// The serde / CLI name (`dahlem-buck`, ...).
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Method::$variant => $name,)*
+                }
+            }
+
+            /// The side the method is meant for.
+            pub fn applies_to(self) -> Side {
+                match self {
+                    $(Method::$variant => Side::$side,)*
+                }
+            }
+        }
+
+        /// The law of `method` at s = sin δ ∈ [−1, 1] on its side.
+        #[inline(always)]
+        fn law_cp_sin(method: Method, s: f64, k: &MachConstants) -> PanelCp {
+            match method {
+                $(Method::$variant => PanelLaw::cp_sin(&$law, s, k),)*
+            }
+        }
+
+        /// The direct form of `method`'s law at δ, where it has one.
+        fn law_cp_direct(method: Method, delta_rad: f64, k: &MachConstants) -> Option<PanelCp> {
+            match method {
+                $(Method::$variant => PanelLaw::cp_direct(&$law, delta_rad, k),)*
+            }
+        }
+    };
+}
+
+methods! {
     /// Modified Newtonian (Lees): Cp = Cp_max(M∞) sin²δ. CLI `newtonian`.
-    Newtonian,
+    Newtonian = "newtonian", Windward, newtonian::Modified;
     /// Plain Newtonian: Cp = 2 sin²δ.
-    NewtonianPlain,
+    NewtonianPlain = "newtonian-plain", Windward, newtonian::Plain;
     /// Dahlem–Buck, HABP form with the Mark IV Mach correction. CLI `dahlem-buck`.
-    DahlemBuck,
+    DahlemBuck = "dahlem-buck", Windward, dahlem_buck::Corrected;
     /// Dahlem–Buck without the Mach correction.
-    DahlemBuckUncorrected,
+    DahlemBuckUncorrected = "dahlem-buck-uncorrected", Windward, dahlem_buck::Uncorrected;
     /// Tangent wedge, exact oblique shock. CLI `tangent-wedge`.
-    TangentWedge,
+    TangentWedge = "tangent-wedge", Windward, tangent_wedge::Exact;
     /// Tangent wedge, empirical "infinite-Mach" form (no detachment).
-    TangentWedgeEmpirical,
+    TangentWedgeEmpirical = "tangent-wedge-empirical", Windward, tangent_wedge::Empirical;
     /// Tangent cone, HABP improved form. CLI `tangent-cone`.
-    TangentCone,
+    TangentCone = "tangent-cone", Windward, tangent_cone::Habp;
     /// Tangent cone, Taylor–Maccoll table.
-    TangentConeExact,
+    TangentConeExact = "tangent-cone-exact", Windward, tangent_cone::Exact;
     /// Tangent cone, HABP Mark III empirical form.
-    TangentConeEmpirical,
+    TangentConeEmpirical = "tangent-cone-empirical", Windward, tangent_cone::Empirical;
     /// Tangent cone, Edwards (NASA TP-1539).
-    TangentConeEdwards,
+    TangentConeEdwards = "tangent-cone-edwards", Windward, tangent_cone::Edwards;
     /// Van Dyke unified compression.
-    VanDyke,
+    VanDyke = "van-dyke", Windward, van_dyke::Compression;
     /// Prandtl–Meyer expansion from the free stream, vacuum floor. CLI `prandtl-meyer`.
-    PrandtlMeyer,
+    PrandtlMeyer = "prandtl-meyer", Leeward, prandtl_meyer::PrandtlMeyer;
     /// Van Dyke unified expansion, floored at Cp_vac.
-    VanDykeExpansion,
+    VanDykeExpansion = "van-dyke-expansion", Leeward, van_dyke::Expansion;
     /// ACM empirical shadow: max(δ_deg/(16M²), −1/M²).
-    AcmEmpirical,
+    AcmEmpirical = "acm-empirical", Leeward, acm::AcmEmpirical;
     /// Cp = Cp_vac = −2/(γM²). CLI `vacuum`.
-    Vacuum,
+    Vacuum = "vacuum", Either, base::Vacuum;
     /// Cp = 0. CLI `zero`.
-    Zero,
+    Zero = "zero", Either, base::Zero;
     /// High-Mach base pressure Cp = −1/M².
-    BaseHighMach,
+    BaseHighMach = "base-high-mach", Either, base::HighMach;
     /// HYPER_AERO base pressure Cp = (1/M²)(0.57/M² − 1).
-    BaseHyperAero,
+    BaseHyperAero = "base-hyper-aero", Either, base::HyperAero;
 }
 
 /// Which side of a body a method is meant for.
@@ -121,73 +190,6 @@ pub enum Side {
 }
 
 impl Method {
-    /// Every method, in declaration order.
-    pub const ALL: [Method; 18] = [
-        Method::Newtonian,
-        Method::NewtonianPlain,
-        Method::DahlemBuck,
-        Method::DahlemBuckUncorrected,
-        Method::TangentWedge,
-        Method::TangentWedgeEmpirical,
-        Method::TangentCone,
-        Method::TangentConeExact,
-        Method::TangentConeEmpirical,
-        Method::TangentConeEdwards,
-        Method::VanDyke,
-        Method::PrandtlMeyer,
-        Method::VanDykeExpansion,
-        Method::AcmEmpirical,
-        Method::Vacuum,
-        Method::Zero,
-        Method::BaseHighMach,
-        Method::BaseHyperAero,
-    ];
-
-    /// The serde / CLI name (`dahlem-buck`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Newtonian => "newtonian",
-            Method::NewtonianPlain => "newtonian-plain",
-            Method::DahlemBuck => "dahlem-buck",
-            Method::DahlemBuckUncorrected => "dahlem-buck-uncorrected",
-            Method::TangentWedge => "tangent-wedge",
-            Method::TangentWedgeEmpirical => "tangent-wedge-empirical",
-            Method::TangentCone => "tangent-cone",
-            Method::TangentConeExact => "tangent-cone-exact",
-            Method::TangentConeEmpirical => "tangent-cone-empirical",
-            Method::TangentConeEdwards => "tangent-cone-edwards",
-            Method::VanDyke => "van-dyke",
-            Method::PrandtlMeyer => "prandtl-meyer",
-            Method::VanDykeExpansion => "van-dyke-expansion",
-            Method::AcmEmpirical => "acm-empirical",
-            Method::Vacuum => "vacuum",
-            Method::Zero => "zero",
-            Method::BaseHighMach => "base-high-mach",
-            Method::BaseHyperAero => "base-hyper-aero",
-        }
-    }
-
-    /// The side the method is meant for.
-    pub fn applies_to(self) -> Side {
-        match self {
-            Method::Newtonian
-            | Method::NewtonianPlain
-            | Method::DahlemBuck
-            | Method::DahlemBuckUncorrected
-            | Method::TangentWedge
-            | Method::TangentWedgeEmpirical
-            | Method::TangentCone
-            | Method::TangentConeExact
-            | Method::TangentConeEmpirical
-            | Method::TangentConeEdwards
-            | Method::VanDyke => Side::Windward,
-            Method::PrandtlMeyer | Method::VanDykeExpansion | Method::AcmEmpirical => Side::Leeward,
-            Method::Vacuum | Method::Zero | Method::BaseHighMach | Method::BaseHyperAero => {
-                Side::Either
-            }
-        }
-    }
-
     /// Whether the method is a compression (windward) method.
     pub fn is_compression(self) -> bool {
         self.applies_to() == Side::Windward
@@ -253,122 +255,23 @@ impl PanelCp {
     }
 }
 
-/// How a table segment maps s to its table variable.
+/// One method's law on a panel, behind [`pressure_coefficient_sin`] and [`cp_direct`] (a unit
+/// type per method in its family's file, named in the `methods!` list).
+trait PanelLaw {
+    /// Cp at s = sin δ ∈ [−1, 1] on the side the method is meant for (s > 0 windward, s < 0
+    /// leeward, any s for [`Side::Either`]; the dispatch returns the shadow, Cp = 0, off it).
+    fn cp_sin(&self, s: f64, k: &MachConstants) -> PanelCp;
+
+    /// The direct (untabulated) Cp at δ where it differs from [`cp_sin`](Self::cp_sin)'s
+    /// (the tabulated laws, on their side); `None`: [`cp_sin`](Self::cp_sin) is the reference.
+    fn cp_direct(&self, _delta_rad: f64, _k: &MachConstants) -> Option<PanelCp> {
+        None
+    }
+}
+
+/// The free-stream constants every family reads.
 #[derive(Clone, Copy, Debug)]
-enum Map {
-    /// x = s.
-    Linear,
-    /// x = √(s − anchor) (square-root behaviour at an anchor below the segment).
-    SqrtAbove(f64),
-    /// x = √(anchor − s) (square-root behaviour at an anchor above the segment).
-    SqrtBelow(f64),
-}
-
-impl Map {
-    #[inline(always)]
-    fn x(self, s: f64) -> f64 {
-        match self {
-            Map::Linear => s,
-            Map::SqrtAbove(a) => (s - a).max(0.0).sqrt(),
-            Map::SqrtBelow(a) => (a - s).max(0.0).sqrt(),
-        }
-    }
-    fn s(self, x: f64) -> f64 {
-        match self {
-            Map::Linear => x,
-            Map::SqrtAbove(a) => a + x * x,
-            Map::SqrtBelow(a) => a - x * x,
-        }
-    }
-}
-
-#[derive(Clone, Debug)]
-struct Segment {
-    hi: f64,
-    map: Map,
-    table: UniformCubic,
-}
-
-/// A function of s = sin δ tabulated piecewise on contiguous segments [b0, b1], [b1, b2], ...
-#[derive(Clone, Debug)]
-struct SinTable {
-    segs: Vec<Segment>,
-}
-
-const NODES: usize = 257;
-
-impl SinTable {
-    /// Tabulates `f` on the segments given by `(lo, hi, map)`, contiguous and increasing.
-    fn build(segs: &[(f64, f64, Map)], f: impl Fn(f64) -> f64) -> Self {
-        let segs = segs
-            .iter()
-            .map(|&(a, b, map)| {
-                let (xa, xb) = (map.x(a), map.x(b));
-                let (x0, x1) = if xa <= xb { (xa, xb) } else { (xb, xa) };
-                let ys: Vec<f64> = (0..NODES)
-                    .map(|j| {
-                        let x = x0 + (x1 - x0) * j as f64 / (NODES - 1) as f64;
-                        // Keep the end points exact (no rounding through the map).
-                        let s = if j == 0 {
-                            if xa <= xb { a } else { b }
-                        } else if j == NODES - 1 {
-                            if xa <= xb { b } else { a }
-                        } else {
-                            map.s(x)
-                        };
-                        f(s)
-                    })
-                    .collect();
-                Segment {
-                    hi: b,
-                    map,
-                    table: UniformCubic::from_samples(x0, x1, &ys),
-                }
-            })
-            .collect();
-        Self { segs }
-    }
-
-    /// The tabulated value (`s` within [lo, last hi]; clamped otherwise).
-    #[inline(always)]
-    fn eval(&self, s: f64) -> f64 {
-        for seg in &self.segs {
-            if s <= seg.hi {
-                return seg.table.eval(seg.map.x(s));
-            }
-        }
-        let last = &self.segs[self.segs.len() - 1];
-        last.table.eval(last.map.x(last.hi))
-    }
-}
-
-/// Builds the contiguous segment list for [lo, hi] split at `breaks`, with a square-root map on
-/// a segment ending at s = ±1 or at `fold` (a detachment angle).
-fn segments(lo: f64, hi: f64, breaks: &[f64], fold: Option<f64>) -> Vec<(f64, f64, Map)> {
-    let mut pts = vec![lo];
-    pts.extend(breaks.iter().copied().filter(|&b| b > lo && b < hi));
-    pts.push(hi);
-    pts.dedup();
-    pts.windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let map = if b >= 1.0 || fold.is_some_and(|f| b >= f) {
-                Map::SqrtBelow(b)
-            } else if a <= -1.0 {
-                Map::SqrtAbove(a)
-            } else {
-                Map::Linear
-            };
-            (a, b, map)
-        })
-        .collect()
-}
-
-/// Per-Mach constants and tables of every method. Build once per free-stream Mach number
-/// (about 3000 relation evaluations, a few milliseconds in release builds); the
-/// Taylor–Maccoll table of `tangent-cone-exact` is built on first use (about 0.1 s).
-#[derive(Debug)]
-pub struct MachConstants {
+struct FreeStream {
     mach: f64,
     gamma: f64,
     /// 2/(γM²): Cp = q_factor·(p/p∞ − 1).
@@ -376,38 +279,25 @@ pub struct MachConstants {
     cp_max: f64,
     cp_vac: f64,
     nu_inf: f64,
-    db_a: f64,
-    db_n: f64,
-    s_db_clamp: f64,
-    s_db_kink: f64,
-    s_wedge_max: f64,
-    s_vac: f64,
-    s_habp_detach: f64,
-    habp_blend: HabpBlend,
-    /// x ↦ x^{2+n} of the Dahlem–Buck small-angle law.
-    db_pow: PowTable,
-    /// s ↦ (δ_deg/s)^n below the clamp.
-    db_ratio: DbRatio,
-    slender: SlenderCone,
-    db: SinTable,
-    db_unc: SinTable,
-    wedge: SinTable,
-    habp: SinTable,
-    pm: SinTable,
-    cone: OnceLock<Option<ConeTable>>,
 }
 
-/// Dahlem–Buck clamp angle: bracket 1 + (sin 4δ)^{−3/4} = 5 ⇔ sin 4δ = 4^{−4/3} (δ ≈ 2.265°).
-fn db_clamp_angle() -> f64 {
-    4f64.powf(-4.0 / 3.0).asin() / 4.0
+impl FreeStream {
+    #[inline]
+    fn newtonian(&self, s: f64) -> f64 {
+        self.cp_max * s * s
+    }
 }
 
-/// The Mark IV Mach-correction constants (a, n) of Dahlem–Buck.
-pub fn dahlem_buck_mach_correction(mach: f64) -> (f64, f64) {
-    let l = mach.ln();
-    let a = (6.0 - 0.3 * mach) + (PI * (l - 0.588) / 1.20).sin();
-    let n = -1.15 - 0.5 * (PI * (l - 0.916) / 3.29).sin();
-    (a, n)
+/// Per-Mach constants and tables of every method. Build once per free-stream Mach number
+/// (about 3000 relation evaluations, a few milliseconds in release builds); the
+/// Taylor–Maccoll table of `tangent-cone-exact` is built on first use (about 0.1 s).
+#[derive(Clone, Debug)]
+pub struct MachConstants {
+    free: FreeStream,
+    dahlem_buck: dahlem_buck::Tables,
+    tangent_wedge: tangent_wedge::Tables,
+    tangent_cone: tangent_cone::Tables,
+    prandtl_meyer: prandtl_meyer::Tables,
 }
 
 impl MachConstants {
@@ -424,144 +314,59 @@ impl MachConstants {
         }
         let g = gamma;
         let q_factor = 2.0 / (g * mach * mach);
-        let (db_a, db_n) = dahlem_buck_mach_correction(mach);
-        let (t_max, _) = theta_max(mach, g)?;
-        let s_wedge_max = t_max.sin();
-        let nu_inf = nu(mach, g);
-        let turn_vac = nu_max(g) - nu_inf;
-        let s_vac = if turn_vac < FRAC_PI_2 {
-            -turn_vac.sin()
-        } else {
-            -1.0
-        };
-        let s_db_clamp = db_clamp_angle().sin();
-        let s_db_kink = (PI / 8.0).sin();
-        let mut k = Self {
+        let free = FreeStream {
             mach,
             gamma,
             q_factor,
             cp_max: cp_max(mach, g),
             cp_vac: -q_factor,
-            nu_inf,
-            db_a,
-            db_n,
-            s_db_clamp,
-            s_db_kink,
-            s_wedge_max,
-            s_vac,
-            s_habp_detach: habp_detach_sin(mach, g),
-            habp_blend: HabpBlend::new(mach, g),
-            db_pow: PowTable::new(2.0 + db_n),
-            db_ratio: DbRatio::new(db_n),
-            slender: SlenderCone::new(mach, g),
-            db: SinTable { segs: Vec::new() },
-            db_unc: SinTable { segs: Vec::new() },
-            wedge: SinTable { segs: Vec::new() },
-            habp: SinTable { segs: Vec::new() },
-            pm: SinTable { segs: Vec::new() },
-            cone: OnceLock::new(),
+            nu_inf: nu(mach, g),
         };
-        let asin = f64::asin;
-        k.db = SinTable::build(&segments(s_db_clamp, 1.0, &[s_db_kink, 0.9], None), |s| {
-            direct_dahlem_buck(asin(s), &k, true)
-        });
-        k.db_unc = SinTable::build(&segments(s_db_clamp, s_db_kink, &[], None), |s| {
-            direct_dahlem_buck(asin(s), &k, false)
-        });
-        k.wedge = SinTable::build(
-            &segments(0.0, s_wedge_max, &[0.8 * s_wedge_max], Some(s_wedge_max)),
-            |s| direct_tangent_wedge(asin(s), &k).cp,
-        );
-        // HABP cone: only the Hammitt–Murthy regime (S ≥ S_f) up to its detachment is tabulated;
-        // the slender-body and blend regimes are algebra per panel.
-        let sf_lo = (k.habp_blend.sf / mach).min(1.0);
-        let habp_hi = k.s_habp_detach.min(1.0);
-        k.habp = if habp_hi > sf_lo {
-            let split = sf_lo + 0.9 * (habp_hi - sf_lo);
-            SinTable::build(&segments(sf_lo, habp_hi, &[split], Some(habp_hi)), |s| {
-                hammitt_murthy(mach, asin(s), g).0
-            })
-        } else {
-            SinTable { segs: Vec::new() }
-        };
-        // Prandtl–Meyer: s from s_vac (or −1) to 0; the approach to vacuum is smooth (p ∝ Δν^7).
-        // Finer segments next to δ = 0, where the expansion from a low M∞ varies on the scale ν(M∞).
-        k.pm = SinTable::build(&segments(s_vac, 0.0, &[-0.9, -0.1, -0.02], None), |s| {
-            direct_prandtl_meyer(asin(s), &k).cp
-        });
-        Ok(k)
+        Ok(Self {
+            free,
+            dahlem_buck: dahlem_buck::Tables::new(&free),
+            tangent_wedge: tangent_wedge::Tables::new(&free)?,
+            tangent_cone: tangent_cone::Tables::new(&free),
+            prandtl_meyer: prandtl_meyer::Tables::new(&free),
+        })
     }
 
     /// Free-stream Mach number.
     pub fn mach(&self) -> f64 {
-        self.mach
+        self.free.mach
     }
 
     /// Ratio of specific heats.
     pub fn gamma(&self) -> f64 {
-        self.gamma
+        self.free.gamma
     }
 
     /// Stagnation Cp behind a normal shock (modified Newtonian constant).
     pub fn cp_max(&self) -> f64 {
-        self.cp_max
+        self.free.cp_max
     }
 
     /// Vacuum Cp = −2/(γM²).
     pub fn cp_vacuum(&self) -> f64 {
-        self.cp_vac
+        self.free.cp_vac
     }
 
     /// ν(M∞), rad.
     pub fn nu_inf_rad(&self) -> f64 {
-        self.nu_inf
+        self.free.nu_inf
     }
 
     /// Dahlem–Buck Mach-correction constants (a, n).
     pub fn dahlem_buck_a_n(&self) -> (f64, f64) {
-        (self.db_a, self.db_n)
+        (self.dahlem_buck.a, self.dahlem_buck.n)
     }
 
     /// The Taylor–Maccoll table (built on first use); `None` if it could not be built.
     pub fn cone_table(&self) -> Option<&ConeTable> {
-        self.cone
-            .get_or_init(|| ConeTable::new(self.mach, self.gamma).ok())
+        self.tangent_cone
+            .cone
+            .get_or_init(|| ConeTable::new(self.free.mach, self.free.gamma).ok())
             .as_ref()
-    }
-
-    #[inline]
-    fn newtonian(&self, s: f64) -> f64 {
-        self.cp_max * s * s
-    }
-}
-
-impl Clone for MachConstants {
-    fn clone(&self) -> Self {
-        Self {
-            mach: self.mach,
-            gamma: self.gamma,
-            q_factor: self.q_factor,
-            cp_max: self.cp_max,
-            cp_vac: self.cp_vac,
-            nu_inf: self.nu_inf,
-            db_a: self.db_a,
-            db_n: self.db_n,
-            s_db_clamp: self.s_db_clamp,
-            s_db_kink: self.s_db_kink,
-            s_wedge_max: self.s_wedge_max,
-            s_vac: self.s_vac,
-            s_habp_detach: self.s_habp_detach,
-            db: self.db.clone(),
-            db_unc: self.db_unc.clone(),
-            wedge: self.wedge.clone(),
-            habp_blend: self.habp_blend,
-            db_pow: self.db_pow.clone(),
-            db_ratio: self.db_ratio,
-            slender: self.slender,
-            habp: self.habp.clone(),
-            pm: self.pm.clone(),
-            cone: self.cone.clone(),
-        }
     }
 }
 
@@ -579,385 +384,37 @@ pub fn pressure_coefficient(method: Method, delta_rad: f64, k: &MachConstants) -
 #[inline(always)]
 pub fn pressure_coefficient_sin(method: Method, sin_delta: f64, k: &MachConstants) -> PanelCp {
     let s = sin_delta.clamp(-1.0, 1.0);
-    let m = k.mach;
-    let g = k.gamma;
-    match method {
-        Method::Vacuum => return PanelCp::ok(k.cp_vac),
-        Method::Zero => return PanelCp::ok(0.0),
-        Method::BaseHighMach => return PanelCp::ok(-1.0 / (m * m)),
-        Method::BaseHyperAero => return PanelCp::ok((0.57 / (m * m) - 1.0) / (m * m)),
-        _ => {}
-    }
-    if method.is_compression() {
+    match method.applies_to() {
+        Side::Either => {}
         // `s <= 0` or NaN: shadow.
-        if s.is_nan() || s <= 0.0 {
-            return PanelCp::ok(0.0);
+        Side::Windward => {
+            if s.is_nan() || s <= 0.0 {
+                return PanelCp::ok(0.0);
+            }
         }
-        match method {
-            Method::Newtonian => PanelCp::ok(k.newtonian(s)),
-            Method::NewtonianPlain => PanelCp::ok(2.0 * s * s),
-            Method::DahlemBuck => {
-                // η ≥ 0: above Mach ≈ 20 the Mark IV correction's a turns negative and would
-                // drive a shallow windward panel below zero (the correlation's range ends there).
-                if s < k.s_db_clamp {
-                    PanelCp::ok(db_small(s, k).max(0.0))
-                } else {
-                    PanelCp::ok(k.db.eval(s).max(0.0))
-                }
+        Side::Leeward => {
+            if s.is_nan() || s >= 0.0 {
+                return PanelCp::ok(0.0);
             }
-            Method::DahlemBuckUncorrected => {
-                if s < k.s_db_clamp {
-                    PanelCp::ok(5.0 * s * s)
-                } else if s <= k.s_db_kink {
-                    PanelCp::ok(k.db_unc.eval(s))
-                } else {
-                    PanelCp::ok(2.0 * s * s)
-                }
-            }
-            Method::TangentWedge => {
-                if s <= k.s_wedge_max {
-                    PanelCp::ok(k.wedge.eval(s))
-                } else {
-                    PanelCp::fell_back(k.newtonian(s))
-                }
-            }
-            Method::TangentWedgeEmpirical => PanelCp::ok(tangent_wedge_empirical(s, m, g)),
-            Method::TangentCone => {
-                let b = &k.habp_blend;
-                let big_s = m * s;
-                if big_s <= b.s0 {
-                    PanelCp::ok(k.slender.cp(s / (1.0 - s * s).sqrt()))
-                } else if big_s < b.sf {
-                    if b.detached_at_sf {
-                        PanelCp::fell_back(b.cp_f)
-                    } else {
-                        let x = big_s - b.s0;
-                        PanelCp::ok(b.cp0 + x * (b.g0 + b.ab * x))
-                    }
-                } else if s <= k.s_habp_detach && !k.habp.segs.is_empty() {
-                    PanelCp::ok(k.habp.eval(s))
-                } else {
-                    let (cp, det) = hammitt_murthy(m, s.asin(), g);
-                    PanelCp { cp, fallback: det }
-                }
-            }
-            Method::TangentConeExact => match k.cone_table().and_then(|t| t.cp_sin(s)) {
-                Some(cp) => PanelCp::ok(cp),
-                None => PanelCp::fell_back(k.newtonian(s)),
-            },
-            Method::TangentConeEmpirical => {
-                let mn = 1.090909 * m * s + (-0.5454545 * m * s).exp();
-                PanelCp::ok(48.0 * mn * mn * s * s / (23.0 * mn * mn - 5.0))
-            }
-            Method::TangentConeEdwards => {
-                let mn = (0.87 * m - 0.544) * s + 0.53;
-                PanelCp::ok(48.0 * mn * mn * s * s / (23.0 * mn * mn - 5.0))
-            }
-            Method::VanDyke => PanelCp::ok(van_dyke_compression(s.asin(), m, g)),
-            _ => unreachable!("all compression methods are listed"),
-        }
-    } else {
-        if s.is_nan() || s >= 0.0 {
-            return PanelCp::ok(0.0);
-        }
-        match method {
-            Method::PrandtlMeyer => {
-                if s >= k.s_vac {
-                    PanelCp::ok(k.pm.eval(s).max(k.cp_vac))
-                } else {
-                    PanelCp::fell_back(k.cp_vac)
-                }
-            }
-            Method::VanDykeExpansion => {
-                let cp = van_dyke_expansion(s.asin(), m, g);
-                if cp <= k.cp_vac {
-                    PanelCp::fell_back(k.cp_vac)
-                } else {
-                    PanelCp::ok(cp)
-                }
-            }
-            Method::AcmEmpirical => {
-                let d_deg = s.asin().to_degrees();
-                PanelCp::ok((d_deg / (16.0 * m * m)).max(-1.0 / (m * m)))
-            }
-            _ => unreachable!("all expansion methods are listed"),
         }
     }
-}
-
-/// Dahlem–Buck (corrected) below the clamp angle: Cp = 5 s² (1 + a δ_deg^n), written as
-/// 5s² + 5a·s^{2+n}·(δ_deg/s)^n so that tiny s gives 0, not 0·∞; s^{2+n} from the
-/// exponent-split [`PowTable`] and the smooth (δ_deg/s)^n from its series (no `powf`,
-/// `asin` per panel; [`db_small_direct`] is the reference, tested to 1e−10 relative).
-#[inline(always)]
-fn db_small(s: f64, k: &MachConstants) -> f64 {
-    5.0 * s * s + 5.0 * k.db_a * k.db_pow.eval(s) * k.db_ratio.eval(s)
-}
-
-/// (δ_deg/s)^n = (180/π)^n (asin s / s)^n for s below the Dahlem–Buck clamp (s ≤ 0.0396,
-/// w = s² ≤ 1.6e−3), as its series R₀(1 + c₁w + c₂w² + c₃w³): with asin s/s = 1 + w/6 +
-/// 3w²/40 + 5w³/112 + …, ln of it L = w/6 + a₄w² + a₆w³ (a₄ = 3/40 − 1/72,
-/// a₆ = 5/112 − 1/80 + 1/648) and exp(nL) to third order. Truncation O(w⁴) ≤ 1e−11 relative.
-#[derive(Clone, Copy, Debug)]
-struct DbRatio {
-    r0: f64,
-    c: [f64; 3],
-}
-
-impl DbRatio {
-    fn new(n: f64) -> Self {
-        let a4 = 3.0 / 40.0 - 1.0 / 72.0;
-        let a6 = 5.0 / 112.0 - 1.0 / 80.0 + 1.0 / 648.0;
-        Self {
-            r0: (180.0 / PI).powf(n),
-            c: [
-                n / 6.0,
-                n * a4 + n * n / 72.0,
-                n * a6 + n * n * a4 / 6.0 + n * n * n / 1296.0,
-            ],
-        }
-    }
-
-    #[inline(always)]
-    fn eval(&self, s: f64) -> f64 {
-        let w = s * s;
-        self.r0 * (1.0 + w * (self.c[0] + w * (self.c[1] + w * self.c[2])))
-    }
-}
-
-/// [`db_small`] by `powf` and `asin` (the test reference).
-#[cfg(test)]
-fn db_small_direct(s: f64, k: &MachConstants) -> f64 {
-    let ratio = s.asin().to_degrees() / s;
-    5.0 * s * s + 5.0 * k.db_a * s.powf(2.0 + k.db_n) * ratio.powf(k.db_n)
+    law_cp_sin(method, s, k)
 }
 
 /// The direct (untabulated) Cp of `method` at `delta_rad`, the reference the tables are tested
 /// against (slow: inverse trigonometry, shock solves, Taylor–Maccoll shooting).
 pub fn cp_direct(method: Method, delta_rad: f64, k: &MachConstants) -> PanelCp {
-    let m = k.mach;
-    let g = k.gamma;
-    let d = delta_rad;
-    let s = d.sin();
-    match method {
-        Method::DahlemBuck if d > 0.0 => PanelCp::ok(direct_dahlem_buck(d, k, true)),
-        Method::DahlemBuckUncorrected if d > 0.0 => PanelCp::ok(direct_dahlem_buck(d, k, false)),
-        Method::TangentWedge if d > 0.0 => direct_tangent_wedge(d, k),
-        Method::TangentCone if d > 0.0 => {
-            let (cp, detached) = habp_cone(m, d, g);
-            PanelCp {
-                cp,
-                fallback: detached,
-            }
-        }
-        Method::TangentConeExact if d > 0.0 => {
-            match ahv_gas::cone::taylor_maccoll(m, d.min(FRAC_PI_2 - 1e-12), g) {
-                Ok(f) if f.status == ShockStatus::Attached => PanelCp::ok(f.cp),
-                _ => PanelCp::fell_back(k.newtonian(s)),
-            }
-        }
-        Method::PrandtlMeyer if d < 0.0 => direct_prandtl_meyer(d, k),
-        _ => pressure_coefficient_sin(method, s, k),
-    }
-}
-
-fn direct_dahlem_buck(d: f64, k: &MachConstants, corrected: bool) -> f64 {
-    let s = d.sin();
-    let base = if d > PI / 8.0 {
-        2.0 * s * s
-    } else {
-        let bracket = (1.0 + (4.0 * d).sin().powf(-0.75)).clamp(2.0, 5.0);
-        bracket * s * s
-    };
-    if corrected {
-        base * (1.0 + k.db_a * d.to_degrees().powf(k.db_n)).max(0.0)
-    } else {
-        base
-    }
-}
-
-fn direct_tangent_wedge(d: f64, k: &MachConstants) -> PanelCp {
-    match oblique_shock(k.mach, d.clamp(0.0, FRAC_PI_2 - 1e-15), k.gamma) {
-        Ok(sh) if sh.status == ShockStatus::Attached => PanelCp::ok(sh.cp),
-        _ => PanelCp::fell_back(k.newtonian(d.sin())),
-    }
-}
-
-fn direct_prandtl_meyer(d: f64, k: &MachConstants) -> PanelCp {
-    let e = expand_unchecked(k.mach, d.abs(), k.gamma);
-    if e.vacuum {
-        PanelCp::fell_back(k.cp_vac)
-    } else {
-        PanelCp::ok(k.q_factor * (e.p2_p1 - 1.0))
-    }
-}
-
-#[inline]
-fn tangent_wedge_empirical(s: f64, m: f64, g: f64) -> f64 {
-    let x = m * s;
-    let mns = 0.5 * (g + 1.0) * x + (-0.25 * (g + 1.0) * x).exp();
-    4.0 * (mns * mns - 1.0) / ((g + 1.0) * m * m)
-}
-
-fn van_dyke_compression(d: f64, m: f64, g: f64) -> f64 {
-    let kk = (m * m - 1.0).sqrt() * d;
-    let h = 0.5 * (g + 1.0);
-    d * d * (h + (h * h + 4.0 / (kk * kk)).sqrt())
-}
-
-fn van_dyke_expansion(d: f64, m: f64, g: f64) -> f64 {
-    let kk = (m * m - 1.0).sqrt() * d;
-    let base = 1.0 - 0.5 * (g - 1.0) * kk.abs();
-    if base <= 0.0 {
-        return f64::NEG_INFINITY;
-    }
-    2.0 * d * d / (g * kk * kk) * (base.powf(2.0 * g / (g - 1.0)) - 1.0)
-}
-
-/// HABP regime limits (S_0, S_f) in S = M sin δ.
-fn habp_limits(m: f64) -> (f64, f64) {
-    let sf = if m >= 10.0 {
-        1.40
-    } else if m > 1.5 {
-        1.40 - 1.075 * (-0.8 * (m - 1.5)).exp()
-    } else {
-        0.325
-    };
-    let s0 = if m > 3.0 { 0.3 } else { 0.2 };
-    (s0, sf)
-}
-
-/// The Hammitt–Murthy h_x of the HABP cone at δ.
-fn hm_hx(m: f64, d: f64, g: f64) -> f64 {
-    let s2 = d.sin().powi(2);
-    let h1 = 2.0 - (g + 5.0) * s2;
-    let h2 = (g - 1.0) * s2 + 2.0 / (m * m);
-    h1 * h2 / (2.0 * d).sin().powi(2)
-}
-
-/// sin δ where the Hammitt–Murthy solution detaches (h_x = −1), or 1 + something if never in
-/// the Hammitt–Murthy regime's range. Found by bisection on δ ∈ [asin(S_f/M), π/2).
-fn habp_detach_sin(m: f64, g: f64) -> f64 {
-    let (_, sf) = habp_limits(m);
-    let mut lo = (sf / m).min(1.0).asin();
-    let mut hi = FRAC_PI_2 - 1e-9;
-    if hm_hx(m, lo, g) <= -1.0 {
-        return lo.sin();
-    }
-    if hm_hx(m, hi, g) > -1.0 {
-        return 1.0;
-    }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if hm_hx(m, mid, g) > -1.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo.sin()
-}
-
-/// Hammitt–Murthy cone Cp at δ (HABP CONE routine): `(cp, detached)`.
-fn hammitt_murthy(m: f64, d: f64, g: f64) -> (f64, bool) {
-    let (sd, _) = d.sin_cos();
-    let s2 = sd * sd;
-    let m2 = m * m;
-    let h1 = 2.0 - (g + 5.0) * s2;
-    let h2 = (g - 1.0) * s2 + 2.0 / m2;
-    let sin2d = (2.0 * d).sin();
-    let hx = h1 * h2 / (sin2d * sin2d);
-    let (ds, detached) = if hx <= -1.0 {
-        let kk = 2.0 * (g + 1.0) * m * sd / (g + 3.0);
-        (((kk + (-kk).exp()) / m).min(1.0).asin(), true)
-    } else if h1.abs() > 1e-3 {
-        (d - sin2d * (1.0 - (1.0 + hx).sqrt()) / h1, false)
-    } else {
-        (
-            d + 0.5 * h2 * (1.0 - 0.25 * hx * (1.0 - 0.5 * hx)) / sin2d,
-            false,
-        )
-    };
-    let mns2 = m2 * ds.sin().powi(2);
-    let hs = 2.0 * (ds - d).powi(2);
-    let mc2 = (m2 - mns2) * (1.0 + hs) / (1.0 + 0.5 * (g - 1.0) * (mns2 * (1.0 + hs) - hs * m2));
-    let eps = (g - 1.0) / (g + 1.0);
-    let pis = 2.0 * g / (g + 1.0) * mns2 - eps;
-    let tinf_ts = (pis + eps) / ((1.0 + eps * pis) * pis);
-    let tc_tinf = (2.0 + (g - 1.0) * m2) / (2.0 + (g - 1.0) * mc2);
-    let pc = pis * (tc_tinf * tinf_ts).powf(g / (g - 1.0));
-    (2.0 * (pc - 1.0) / (g * m2), detached)
-}
-
-/// Per-Mach constants of the HABP cone's blend between slender-body theory at S_0 and
-/// Hammitt–Murthy at S_f (S = M sin δ).
-#[derive(Clone, Copy, Debug)]
-struct HabpBlend {
-    s0: f64,
-    sf: f64,
-    cp0: f64,
-    g0: f64,
-    ab: f64,
-    cp_f: f64,
-    detached_at_sf: bool,
-}
-
-impl HabpBlend {
-    fn new(m: f64, g: f64) -> Self {
-        let (s0, sf) = habp_limits(m);
-        let m2 = m * m;
-        let b2 = m2 - 1.0;
-        let bb = b2.sqrt();
-        let d0 = (s0 / m).asin();
-        let t0 = d0.tan();
-        let phi0 = std::f64::consts::LN_2 - (bb * t0).ln();
-        let am = 3.25 * m2 + 0.5 + (g + 1.0) * m2 * m2 / b2;
-        let b5 = 5.0 * m2 - 1.0;
-        let g0 = t0
-            * (4.0 * (phi0 - 1.0)
-                + t0 * t0
-                    * (6.0 * phi0 * (2.0 * phi0 - 1.0) * b2 - b5 * (4.0 * phi0 - 1.0) + 4.0 * am))
-            / (m * d0.cos().powi(3));
-        let df = (sf / m).min(1.0).asin();
-        let (cp_f, detached_at_sf) = hammitt_murthy(m, df, g);
-        let cp0 = slender_cone_cp(m, t0, g);
-        let dsf = sf - s0;
-        let ab = (cp_f - cp0 - g0 * dsf) / (dsf * dsf);
-        Self {
-            s0,
-            sf,
-            cp0,
-            g0,
-            ab,
-            cp_f,
-            detached_at_sf,
-        }
-    }
-}
-
-/// HABP "improved tangent-cone" Cp at δ > 0 (nasa/cfdtools `hyper_aero.source.f`, CONE):
-/// `(cp, detached)` where `detached` marks the Hammitt–Murthy detached-shock branch.
-pub fn habp_cone(m: f64, d: f64, g: f64) -> (f64, bool) {
-    let (s0, sf) = habp_limits(m);
-    let big_s = m * d.sin();
-    if big_s >= sf {
-        return hammitt_murthy(m, d, g);
-    }
-    if big_s <= s0 {
-        return (slender_cone_cp(m, d.tan(), g), false);
-    }
-    let b = HabpBlend::new(m, g);
-    if b.detached_at_sf {
-        return (b.cp_f, true);
-    }
-    let x = big_s - b.s0;
-    (b.cp0 + x * (b.g0 + b.ab * x), false)
+    law_cp_direct(method, delta_rad, k)
+        .unwrap_or_else(|| pressure_coefficient_sin(method, delta_rad.sin(), k))
 }
 
 #[cfg(test)]
 mod tests {
+    use super::dahlem_buck::{db_clamp_angle, db_small, db_small_direct};
     use super::*;
+    use ahv_gas::cone::{SlenderCone, slender_cone_cp};
     use approx::assert_relative_eq;
+    use std::f64::consts::{FRAC_PI_2, PI};
 
     fn k(m: f64) -> MachConstants {
         MachConstants::new(m, 1.4).unwrap()
@@ -1157,7 +614,7 @@ mod tests {
         let d = 10f64.to_radians();
         let ours = pressure_coefficient(Method::DahlemBuck, d, &kk).cp;
         assert_relative_eq!(ours, 0.08127, max_relative = 1e-4);
-        let eta = 1.0 + kk.db_a * 10f64.powf(kk.db_n);
+        let eta = 1.0 + kk.dahlem_buck.a * 10f64.powf(kk.dahlem_buck.n);
         let tudat = tudat_db(d) * eta;
         assert_relative_eq!(tudat, 0.0890, max_relative = 5e-4);
         assert!((tudat - ours) / ours > 0.09);
@@ -1216,8 +673,11 @@ mod tests {
             let kk = k(m);
             let cone = SlenderCone::new(m, 1.4);
             for i in 0..=2000 {
-                let s = kk.s_db_clamp * 10f64.powf(-10.0 * i as f64 / 2000.0);
-                let (t, r) = (db_small(s, &kk), db_small_direct(s, &kk));
+                let s = kk.dahlem_buck.s_clamp * 10f64.powf(-10.0 * i as f64 / 2000.0);
+                let (t, r) = (
+                    db_small(s, &kk.dahlem_buck),
+                    db_small_direct(s, &kk.dahlem_buck),
+                );
                 assert!(
                     (t - r).abs() <= 1e-10 * r.abs(),
                     "DB M {m} s {s}: {t} vs {r}"
@@ -1342,6 +802,14 @@ mod tests {
             serde_json_like(Method::TangentConeExact),
             "tangent-cone-exact"
         );
+    }
+
+    #[test]
+    fn serde_and_list_names_agree_for_every_method() {
+        // The `methods!` list gives each name; serde derives it from the variant (kebab-case).
+        for m in Method::ALL {
+            assert_eq!(serde_json_like(m), m.name());
+        }
     }
 
     fn serde_json_like(m: Method) -> String {
