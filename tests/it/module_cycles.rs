@@ -27,14 +27,6 @@ const CRATES: [&str; 9] = [
 /// The circles known today, per crate root: each a set of top-level modules.
 const KNOWN: &[(&str, &[&str])] = &[
     (
-        "crates/geometry/src",
-        &["components", "config", "mesh", "vehicle"],
-    ),
-    (
-        "crates/aero/src",
-        &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
-    ),
-    (
         "crates/fit/src",
         &[
             "fitset", "kernel", "model", "model2", "paper", "program", "rates", "terms",
