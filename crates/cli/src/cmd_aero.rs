@@ -131,12 +131,7 @@ pub(crate) struct ViscousArgs {
     boundary_layer: String,
     /// With --viscous: a fixed wall temperature [K] (50 to 5000). Default: radiative
     /// equilibrium with --emissivity.
-    #[arg(
-        long,
-        requires = "viscous",
-        allow_hyphen_values = true,
-        conflicts_with = "emissivity"
-    )]
+    #[arg(long, requires = "viscous", allow_hyphen_values = true)]
     wall_temperature_k: Option<f64>,
     /// With --viscous: emissivity of the radiative-equilibrium wall (0.01 to 1; default 0.8).
     #[arg(long, requires = "viscous", allow_hyphen_values = true)]
@@ -255,7 +250,7 @@ pub(crate) struct PointArgs {
     rates: RateArgs,
     /// Altitude [km] (US76, 0 to 86): the free stream of the viscous model (required with
     /// --viscous).
-    #[arg(long, allow_hyphen_values = true, requires = "viscous")]
+    #[arg(long, allow_hyphen_values = true)]
     altitude_km: Option<f64>,
     /// Print one JSON object (keys c_lift, c_drag, c_side, c_roll, c_pitch, c_yaw, c_x, c_y,
     /// c_z, fallback_panels, components; with --viscous also c_drag_friction, friction,
@@ -319,7 +314,7 @@ pub(crate) struct SweepArgs {
     rates: RateArgs,
     /// Altitude axis [km] (US76, 0 to 86), required with --viscous: the outermost axis of the
     /// rows and the first CSV column (altitude_km); the CSV gains c_drag_friction.
-    #[arg(long, allow_hyphen_values = true, requires = "viscous")]
+    #[arg(long, allow_hyphen_values = true)]
     altitude_km: Option<String>,
     /// Output CSV (written atomically; the sidecar goes to OUT.json).
     #[arg(long)]

@@ -50,7 +50,7 @@ pub(crate) struct VehicleArgs {
     /// Nose radius [m] for --heating sutton-graves|fay-riddell (0.0001 to 10; default 0.1 m,
     /// `ahv::request::dynamics::DEFAULT_NOSE_RADIUS_M`); with --heating vehicle it replaces
     /// the vehicle's.
-    #[arg(long = "nose-radius-m")]
+    #[arg(long = "nose-radius-m", allow_hyphen_values = true)]
     nose_radius_m: Option<f64>,
     /// The vehicle file (`[vehicle]`, its `nose_radius_m`) of --heating vehicle, or `default`
     /// for the default vehicle (0.3048 m).
@@ -107,7 +107,7 @@ pub(crate) struct TrimArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Speed [m/s].
-    #[arg(long = "speed-m-s")]
+    #[arg(long = "speed-m-s", allow_hyphen_values = true)]
     speed_m_s: f64,
     /// Geometric altitude [km] (US76, 0 to 86).
     #[arg(long = "altitude-km", allow_hyphen_values = true)]
@@ -209,10 +209,10 @@ pub(crate) struct CorridorArgs {
     #[arg(long = "engine", value_name = "FILE.toml|default")]
     engine: Option<String>,
     /// Maximum dynamic pressure [Pa] (Eq. 49).
-    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA)]
+    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA, allow_hyphen_values = true)]
     q_max_pa: f64,
     /// Maximum heating [W/m^2] (Eq. 50).
-    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2)]
+    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2, allow_hyphen_values = true)]
     heating_max_w_m2: f64,
     /// Worker threads (default: all cores); output is identical for any value.
     #[arg(long)]
@@ -338,7 +338,7 @@ pub(crate) struct LinearizeArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Speed [m/s].
-    #[arg(long = "speed-m-s")]
+    #[arg(long = "speed-m-s", allow_hyphen_values = true)]
     speed_m_s: f64,
     /// Geometric altitude [km].
     #[arg(long = "altitude-km", allow_hyphen_values = true)]
@@ -408,13 +408,17 @@ pub(crate) struct SimulateArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Speed [m/s].
-    #[arg(long = "speed-m-s")]
+    #[arg(long = "speed-m-s", allow_hyphen_values = true)]
     speed_m_s: f64,
     /// Geometric altitude [km].
     #[arg(long = "altitude-km", allow_hyphen_values = true)]
     altitude_km: f64,
     /// Duration [s].
-    #[arg(long = "duration-s", default_value_t = 10.0)]
+    #[arg(
+        long = "duration-s",
+        default_value_t = 10.0,
+        allow_hyphen_values = true
+    )]
     duration_s: f64,
     /// Output MCAP file (written atomically).
     #[arg(long)]
@@ -423,10 +427,10 @@ pub(crate) struct SimulateArgs {
     #[arg(long, default_value = "lqr")]
     controller: String,
     /// Log rate [Hz].
-    #[arg(long = "rate-hz", default_value_t = DEFAULT_RATE_HZ)]
+    #[arg(long = "rate-hz", default_value_t = DEFAULT_RATE_HZ, allow_hyphen_values = true)]
     rate_hz: f64,
     /// Integration step [s].
-    #[arg(long = "dt-s", default_value_t = DEFAULT_DT_S)]
+    #[arg(long = "dt-s", default_value_t = DEFAULT_DT_S, allow_hyphen_values = true)]
     dt_s: f64,
     /// A step input CH:START_S:DURATION_S:AMPLITUDE (repeatable; duration 0 = held).
     #[arg(long, allow_hyphen_values = true)]
@@ -446,10 +450,10 @@ pub(crate) struct SimulateArgs {
     #[arg(long = "speed-step-m-s", allow_hyphen_values = true)]
     speed_step_m_s: Option<f64>,
     /// Time of the commanded step [s].
-    #[arg(long = "step-time-s", default_value_t = DEFAULT_STEP_TIME_S)]
+    #[arg(long = "step-time-s", default_value_t = DEFAULT_STEP_TIME_S, allow_hyphen_values = true)]
     step_time_s: f64,
     /// Duration of the 1-cosine ramp of the reference after the step [s] (0: a sharp step).
-    #[arg(long = "ramp-s", default_value_t = DEFAULT_RAMP_S)]
+    #[arg(long = "ramp-s", default_value_t = DEFAULT_RAMP_S, allow_hyphen_values = true)]
     ramp_s: f64,
     /// Also write time histories (altitude, speed, α, pitch rate, elevator, δT) as SVG.
     #[arg(long, value_name = "FILE.svg")]
@@ -457,10 +461,10 @@ pub(crate) struct SimulateArgs {
     /// Stop when the dynamic pressure exceeds this [Pa] (status limit_exceeded; the paper's
     /// Eq. 49 by default: raise it for another vehicle, e.g. 2e5 for Wang & Stengel's Mach 15
     /// cruise at 1.3e5 Pa).
-    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA)]
+    #[arg(long = "q-max-pa", default_value_t = DEFAULT_Q_MAX_PA, allow_hyphen_values = true)]
     q_max_pa: f64,
     /// Stop when the heating rate exceeds this [W/m^2] (the paper's Eq. 50 by default).
-    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2)]
+    #[arg(long = "heating-max-w-m2", default_value_t = DEFAULT_HEATING_MAX_W_M2, allow_hyphen_values = true)]
     heating_max_w_m2: f64,
     /// Also fly N dispersed copies of the model (seeded Monte Carlo over C_L, C_D, C_T, C_m)
     /// with the controller designed on the nominal one; --json adds `monte_carlo`.
@@ -470,16 +474,16 @@ pub(crate) struct SimulateArgs {
     #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// One-sigma relative dispersion of C_L.
-    #[arg(long = "sigma-lift", default_value_t = Dispersion::DEFAULT.c_lift)]
+    #[arg(long = "sigma-lift", default_value_t = Dispersion::DEFAULT.c_lift, allow_hyphen_values = true)]
     sigma_lift: f64,
     /// One-sigma relative dispersion of C_D.
-    #[arg(long = "sigma-drag", default_value_t = Dispersion::DEFAULT.c_drag)]
+    #[arg(long = "sigma-drag", default_value_t = Dispersion::DEFAULT.c_drag, allow_hyphen_values = true)]
     sigma_drag: f64,
     /// One-sigma relative dispersion of C_T.
-    #[arg(long = "sigma-thrust", default_value_t = Dispersion::DEFAULT.c_thrust)]
+    #[arg(long = "sigma-thrust", default_value_t = Dispersion::DEFAULT.c_thrust, allow_hyphen_values = true)]
     sigma_thrust: f64,
     /// One-sigma absolute dispersion of C_m.
-    #[arg(long = "sigma-pitch", default_value_t = Dispersion::DEFAULT.c_pitch)]
+    #[arg(long = "sigma-pitch", default_value_t = Dispersion::DEFAULT.c_pitch, allow_hyphen_values = true)]
     sigma_pitch: f64,
     /// The Monte Carlo's dispersion plot (altitude and speed of every run, final altitude
     /// error against the C_L factor) as SVG.

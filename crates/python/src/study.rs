@@ -99,8 +99,8 @@ fn _study_run_chunk(
     chunk: usize,
     threads: Option<i64>,
 ) -> PyResult<String> {
-    let s = plan(plan_json)?;
     let pool = threads.map(pool).transpose()?;
+    let s = plan(plan_json)?;
     py.detach(|| match pool {
         Some(p) => p.install(|| s.run_chunk(chunk, &|_| {})),
         None => s.run_chunk(chunk, &|_| {}),

@@ -607,5 +607,6 @@ fn rates_in_point_and_sweep() {
         "0.5",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("rate-step"));
+    // The library's message, the same from the wheel: the field as the interface names it.
+    assert!(String::from_utf8_lossy(&out.stderr).contains("rate_step = 0.5"));
 }

@@ -120,23 +120,23 @@ fn point_viscous_keys_and_split() {
 #[test]
 fn viscous_bad_input_exit_2_names_the_field() {
     let cases: [(&[&str], &str); 7] = [
-        (&["--viscous"], "altitude-km"),
+        (&["--viscous"], "altitude_km"),
         (
             &["--viscous", "--altitude-km", "26", "--axisymmetric", "cone"],
             "axisymmetric",
         ),
-        (&["--viscous", "--altitude-km", "120"], "altitude-km"),
+        (&["--viscous", "--altitude-km", "120"], "altitude_km"),
         (
             &["--viscous", "--altitude-km", "26", "--emissivity", "1.5"],
             "emissivity",
         ),
         (
             &["--viscous", "--altitude-km", "26", "--boundary-layer", "x"],
-            "boundary-layer",
+            "boundary_layer",
         ),
         (
             &["--viscous", "--altitude-km", "26", "--nose-radius-m", "-1"],
-            "nose-radius-m",
+            "nose_radius_m",
         ),
         (
             &[
@@ -322,7 +322,7 @@ fn viscous_sweep_header_rows_and_thread_parity() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("altitude-km"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("altitude_km"));
 }
 
 #[test]
@@ -447,5 +447,5 @@ fn plot_draws_the_friction_share() {
     }
     let out = ahv(&["aero", "plot", "--out", "x", "--viscous"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--altitude-km"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("viscous needs altitude_km"));
 }
