@@ -21,7 +21,7 @@
 //! `paper` and `paper_dag`).
 
 use crate::fitset::FitSet;
-use crate::model::{COEFFICIENTS, ModelInputs, ModelOutputs, VARIABLES};
+use crate::model_data::{COEFFICIENTS, ModelInputs, ModelOutputs, VARIABLES};
 use crate::terms::{Expr, TermList};
 use std::sync::LazyLock;
 

@@ -12,6 +12,9 @@
 //!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`; the
 //!   twelve term lists are compiled into one DAG, so [`Model::eval`] computes each shared
 //!   subexpression once.
+//! - [`model_data`]: the plain data of a model file, shared by the model formats and the fits
+//!   ([`VARIABLES`], [`COEFFICIENTS`], [`VehicleData`], [`Validity`], [`Coefficients`],
+//!   [`ModelInputs`], [`ModelOutputs`]); [`model`] re-exports it.
 //! - [`kernel`]: compiled code for the paper's term structure (the built-in fit set), which
 //!   [`Model::eval`] runs instead of the DAG when a model has that structure (the same bits).
 //! - [`model2`]: the `ahv-model/2` file ([`ExprModel`]): one expression per coefficient over
@@ -59,6 +62,7 @@ pub mod kernel;
 pub mod lstsq;
 pub mod model;
 pub mod model2;
+pub mod model_data;
 pub mod paper;
 mod program;
 pub mod rates;

@@ -35,7 +35,7 @@
 //! environment is data here, and `ahv-dynamics` turns it into an atmosphere and a planet.
 
 use crate::error::{Error, Result};
-use crate::model::VehicleData;
+use crate::model_data::VehicleData;
 use crate::program::Program;
 use crate::terms::{Expr, Term};
 use serde::{Deserialize, Serialize};

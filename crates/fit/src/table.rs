@@ -22,7 +22,7 @@
 //! engine parts absent). Angles in degrees, altitude in km (the databases' units).
 
 use crate::error::{Error, Result};
-use crate::model::{Interval, ModelInputs, VehicleData};
+use crate::model_data::{Interval, ModelInputs, VehicleData};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
