@@ -35,12 +35,7 @@ const KNOWN: &[(&str, &[&str])] = &[
         "crates/aero/src",
         &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
     ),
-    (
-        "crates/fit/src",
-        &[
-            "fitset", "kernel", "model", "model2", "paper", "program", "rates", "terms",
-        ],
-    ),
+    ("crates/fit/src", &["fitset", "rates"]),
     ("crates/dynamics/src", &["scenario", "simulate"]),
 ];
 

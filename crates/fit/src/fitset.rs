@@ -1,106 +1,18 @@
-//! The twelve fits of Eqs. 2–13 as data (`data/fits.toml`), tables of columns, fitting a whole
-//! set into a [`Model`], and the Markdown report with a Table 5-style RE table.
+//! The twelve fits of Eqs. 2–13 as data (`data/fits.toml`, read by [`crate::fitsfile`] and
+//! re-exported here), tables of columns, fitting a whole set into a [`Model`], and the Markdown
+//! report with a Table 5-style RE table.
 
 use crate::error::{Error, Result};
+pub use crate::fitsfile::{BUILTIN_FITS_TOML, EXTENDED_FITS_TOML, FitSet, FitSpec, TableKind};
 use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
 use crate::model::{
     COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, VARIABLES, Validity, VehicleData,
 };
 use crate::model2::Angles;
 use crate::paper::TABLE5_RE_PERCENT;
-use crate::rates::{RateFit, RateFitSpec};
+use crate::rates::RateFit;
 use crate::terms::TermList;
-use serde::Deserialize;
 use std::collections::BTreeMap;
-
-/// The built-in term-list file (reading B structures of paper-model.md §4).
-pub const BUILTIN_FITS_TOML: &str = include_str!("../data/fits.toml");
-
-/// The twelve fits with an even `beta_deg^2` term added to C_La, C_Da and C_ma
-/// (`data/fits_extended.toml`; the file says why). Used by `ahv reproduce`.
-pub const EXTENDED_FITS_TOML: &str = include_str!("../data/fits_extended.toml");
-
-/// Which table a fit reads.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TableKind {
-    /// The aerodynamic table (`ahv aero sweep`).
-    Aero,
-    /// The engine table (`ahv engine sweep`, status `ok` rows).
-    Engine,
-}
-
-/// One fit: a model coefficient, its data column and its terms.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FitSpec {
-    /// Model coefficient name (one of [`COEFFICIENTS`]).
-    pub name: String,
-    /// The paper's equation (for reports).
-    #[serde(default)]
-    pub equation: String,
-    /// Which table.
-    pub table: TableKind,
-    /// The column fitted.
-    pub target: String,
-    /// Terms over [`VARIABLES`].
-    pub terms: Vec<String>,
-}
-
-/// The twelve fits.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FitSet {
-    /// One per coefficient of [`COEFFICIENTS`], any order.
-    pub fit: Vec<FitSpec>,
-    /// Optional rate-damping terms (`[[rate]]`, [`crate::rates`]): fitted on the aero table's
-    /// rate columns (`ahv aero sweep --rates`), written as `ahv-model/2` terms.
-    #[serde(default)]
-    pub rate: Vec<RateFitSpec>,
-}
-
-impl FitSet {
-    /// The built-in set (`data/fits.toml`).
-    pub fn builtin() -> FitSet {
-        // The built-in file is checked by a unit test.
-        FitSet::from_toml_str(BUILTIN_FITS_TOML).expect("the built-in fits.toml is valid")
-    }
-
-    /// Parses and checks a term-list file: every coefficient exactly once, terms that parse
-    /// over [`VARIABLES`].
-    pub fn from_toml_str(text: &str) -> Result<FitSet> {
-        let set: FitSet = toml::from_str(text)?;
-        for name in COEFFICIENTS {
-            let n = set.fit.iter().filter(|f| f.name == name).count();
-            if n != 1 {
-                return Err(Error::invalid(
-                    format!("fits file: fits named {name:?}"),
-                    n,
-                    "exactly one",
-                ));
-            }
-        }
-        for f in &set.fit {
-            if !COEFFICIENTS.contains(&f.name.as_str()) {
-                return Err(Error::invalid(
-                    "fits file: fit name",
-                    format!("{:?}", f.name),
-                    format!("one of {}", COEFFICIENTS.join(", ")),
-                ));
-            }
-            TermList::from_strings(&f.terms, &VARIABLES)?;
-        }
-        for r in &set.rate {
-            r.check()?;
-        }
-        Ok(set)
-    }
-
-    /// The fit of one coefficient.
-    pub fn get(&self, name: &str) -> Option<&FitSpec> {
-        self.fit.iter().find(|f| f.name == name)
-    }
-}
 
 /// A table of named numeric columns of equal length.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -538,26 +450,6 @@ pub fn report_markdown(all: &FitAll, inputs: &str, figures: &[(String, String)])
 #[cfg(test)]
 mod tests {
 
-    #[test]
-    fn extended_set_is_the_builtin_plus_sideslip_and_rudder_terms() {
-        let base = FitSet::builtin();
-        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
-        for name in crate::COEFFICIENTS {
-            let (b, e) = (base.get(name).unwrap(), ext.get(name).unwrap());
-            let extra: Vec<&String> = e.terms.iter().filter(|t| !b.terms.contains(t)).collect();
-            let want: Vec<&str> = match name {
-                "c_lift_a" => vec!["beta_deg^2"],
-                "c_drag_a" | "c_pitch_a" => vec!["beta_deg^2", "dr_deg^2"],
-                _ => vec![],
-            };
-            if !want.is_empty() {
-                assert_eq!(extra, want, "{name}");
-                assert_eq!(e.terms.len(), b.terms.len() + want.len());
-            } else {
-                assert_eq!(e.terms, b.terms, "{name}");
-            }
-        }
-    }
     use super::*;
     use crate::model::ModelInputs;
     use crate::paper::Readings;
@@ -573,16 +465,6 @@ mod tests {
                 "{name}"
             );
         }
-    }
-
-    #[test]
-    fn bad_sets_are_errors() {
-        let text = BUILTIN_FITS_TOML.replace("name = \"c_yaw\"", "name = \"c_lift_a\"");
-        assert!(FitSet::from_toml_str(&text).is_err());
-        let text = BUILTIN_FITS_TOML.replace("\"dr_deg^3\"", "\"dr_deg^\"");
-        let e = FitSet::from_toml_str(&text).unwrap_err();
-        assert!(e.to_string().contains("dr_deg^"), "{e}");
-        assert!(FitSet::from_toml_str("fit = 3").is_err());
     }
 
     /// Fitting the paper model's own values on a grid recovers the paper's coefficients (noise-free
@@ -715,8 +597,8 @@ mod tests {
         let back = Model::from_json_str(&all.model.to_json_string()).unwrap();
         assert_eq!(back, all.model);
         // The fitted model's one-DAG evaluation gives the per-term interpreter's bits.
-        crate::program::tests::assert_bit_identical(&all.model, "fitted model", 2000, 5);
-        crate::program::tests::assert_bit_identical(&back, "reloaded fitted model", 500, 6);
+        crate::dag_tests::assert_bit_identical(&all.model, "fitted model", 2000, 5);
+        crate::dag_tests::assert_bit_identical(&back, "reloaded fitted model", 500, 6);
     }
 
     #[test]

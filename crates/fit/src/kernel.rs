@@ -13,14 +13,15 @@
 //! `powi` does; `cos(beta_deg)` as `beta_deg.to_radians().cos()`; products left to right, as the
 //! parser groups them), and each coefficient is the sum `0 + w₁t₁ + w₂t₂ + …` in term order.
 //! IEEE multiplication is commutative, so `alpha_deg*mach` and `mach*alpha_deg` agree; grouping is
-//! kept as written. The bit-identity tests of the DAG (`program.rs`: the paper model and fits with
-//! random values on the built-in set, thousands of random points each) run through this kernel.
+//! kept as written. The bit-identity tests of the models (`dag_tests.rs`: the paper model and fits
+//! with random values on the built-in set, thousands of random points each) run through this
+//! kernel.
 //!
 //! Why: the 6-DOF simulation evaluates the model four times per RK4 step; on this structure the
 //! kernel takes ≈ 46 ns where the DAG takes ≈ 130 ns (`cargo bench --bench fit -- model_eval`:
 //! `paper` and `paper_dag`).
 
-use crate::fitset::FitSet;
+use crate::fitsfile::FitSet;
 use crate::model_data::{COEFFICIENTS, ModelInputs, ModelOutputs, VARIABLES};
 use crate::terms::{Expr, TermList};
 use std::sync::LazyLock;
@@ -28,7 +29,7 @@ use std::sync::LazyLock;
 /// The built-in set's twelve term lists, parsed ([`COEFFICIENTS`] order); `None` if the built-in
 /// file failed to parse (a unit test rules that out), in which case no model uses the kernel.
 static PAPER_STRUCTURE: LazyLock<Option<Vec<Vec<Expr>>>> = LazyLock::new(|| {
-    let set = FitSet::from_toml_str(crate::fitset::BUILTIN_FITS_TOML).ok()?;
+    let set = FitSet::from_toml_str(crate::fitsfile::BUILTIN_FITS_TOML).ok()?;
     COEFFICIENTS
         .iter()
         .map(|name| {
@@ -168,54 +169,11 @@ impl PaperKernel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Model;
-    use crate::paper::Readings;
 
     #[test]
     fn the_builtin_set_parses_into_the_kernel_structure() {
         let s = PAPER_STRUCTURE.as_ref().expect("built-in fits.toml parses");
         let lens: Vec<usize> = s.iter().map(Vec::len).collect();
         assert_eq!(lens, LENS);
-    }
-
-    #[test]
-    fn the_paper_model_runs_the_kernel_and_other_structures_the_dag() {
-        assert!(Model::paper(&Readings::default()).uses_paper_kernel());
-        // Readings that change a term list fall back to the DAG.
-        for pair in ["angles=rad", "c_le=ocr", "ct_last=linear", "c_me=truncated"] {
-            let mut r = Readings::default();
-            r.set_pair(pair).unwrap();
-            assert!(!Model::paper(&r).uses_paper_kernel(), "{pair}");
-        }
-    }
-
-    #[test]
-    fn kernel_and_dag_agree_bit_for_bit_at_edge_inputs() {
-        let m = Model::paper(&Readings::default());
-        for x in [
-            ModelInputs::default(),
-            ModelInputs {
-                mach: 0.0,
-                beta_deg: -0.0,
-                de1_deg: -0.0,
-                de2_deg: 0.0,
-                phi: -0.0,
-                ..Default::default()
-            },
-            ModelInputs {
-                mach: 7.0,
-                alpha_deg: 10.0,
-                beta_deg: 6.0,
-                de1_deg: 20.0,
-                de2_deg: -20.0,
-                dr_deg: -10.0,
-                altitude_km: 35.0,
-                phi: 1.0,
-            },
-        ] {
-            let (k, d) = (m.eval(&x), m.eval_dag(&x));
-            let bits = |o: &ModelOutputs| o.as_pairs().map(|(_, v)| v.to_bits());
-            assert_eq!(bits(&k), bits(&d), "{x:?}");
-        }
     }
 }

@@ -7,6 +7,8 @@
 //! - [`terms`]: the `--terms` language (INTERFACE.md), parsed once and compiled into one
 //!   expression DAG per term list (shared subexpressions computed once); evaluating a row does no
 //!   string work.
+//! - [`expr`]: the expression tree ([`Expr`](expr::Expr)) that the parser of [`terms`] builds and
+//!   the expression DAG compiles; [`terms`] re-exports it.
 //! - [`model`]: the `ahv-model/1` file ([`Model`], [`VehicleData`], [`Validity`]), evaluation of
 //!   the twelve coefficients of Eqs. 2–13 and the totals of Eqs. 14–17:
 //!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`; the
@@ -32,6 +34,8 @@
 //!   LASSO, as a clarabel QP.
 //! - [`fitset`]: the twelve fits as data (`data/fits.toml`), [`fit_all`] into a [`Model`], and
 //!   the Markdown report with a Table 5-style RE table.
+//! - [`fitsfile`]: the fits file itself ([`FitSet`]: the `[[fit]]` and `[[rate]]` entries, the
+//!   built-in and extended sets), which the [`kernel`] reads; [`fitset`] and [`rates`] re-export it.
 //! - [`search`]: model-structure search: per coefficient a symmetric candidate library, orthogonal
 //!   matching pursuit (Gram/Cholesky updates) stopped by grouped K-fold cross-validation.
 //! - [`validate`]: off-grid validation of a model (RE, largest error and where) on tables
@@ -55,9 +59,13 @@
 
 pub mod any;
 pub mod constrained;
+#[cfg(test)]
+mod dag_tests;
 pub mod error;
 pub mod export;
+pub mod expr;
 pub mod fitset;
+pub mod fitsfile;
 pub mod kernel;
 pub mod lstsq;
 pub mod model;

@@ -45,7 +45,7 @@
 //!   same operation.
 
 use crate::error::{Error, Result};
-use crate::terms::{Expr, Func, Func2};
+use crate::expr::{Expr, Func, Func2};
 use std::cell::RefCell;
 use std::collections::HashMap;
 
@@ -580,6 +580,12 @@ impl Program {
         self.nodes.len()
     }
 
+    /// The constants, in slot order after the variables.
+    #[cfg(test)]
+    pub(crate) fn consts(&self) -> &[f64] {
+        &self.consts
+    }
+
     /// The slot of each term's value in the buffer, in term order.
     #[inline]
     pub(crate) fn slots(&self) -> &[u32] {
@@ -814,21 +820,16 @@ impl Program {
 
 #[cfg(test)]
 pub(crate) mod tests {
-    //! The DAG against the per-term interpreter, bit for bit.
+    //! The DAG's integer powers against `powi`, bit for bit; the generator and the NaN-blind bits
+    //! that the bit-identity tests of the term lists (`terms`) and of the models (`dag_tests`)
+    //! share.
     use super::*;
-    use crate::fitset::{EXTENDED_FITS_TOML, FitSet};
-    use crate::model::{
-        COEFFICIENTS, CoefficientModel, Coefficients, Model, ModelInputs, ModelOutputs, VARIABLES,
-    };
-    use crate::paper::Readings;
-    use crate::terms::TermList;
-    use proptest::prelude::*;
 
     /// splitmix64: a small deterministic generator for test inputs.
-    struct Rng(u64);
+    pub(crate) struct Rng(pub(crate) u64);
 
     impl Rng {
-        fn next(&mut self) -> u64 {
+        pub(crate) fn next(&mut self) -> u64 {
             self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
             let mut z = self.0;
             z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -837,12 +838,12 @@ pub(crate) mod tests {
         }
 
         /// Uniform in `[lo, hi)`.
-        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
             lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
         }
 
         /// Mostly uniform in `[lo, hi)`; now and then a special value.
-        fn value(&mut self, lo: f64, hi: f64) -> f64 {
+        pub(crate) fn value(&mut self, lo: f64, hi: f64) -> f64 {
             const SPECIAL: [f64; 10] = [
                 0.0,
                 -0.0,
@@ -863,172 +864,15 @@ pub(crate) mod tests {
         }
     }
 
-    fn inputs(rng: &mut Rng) -> ModelInputs {
-        ModelInputs {
-            mach: rng.value(-1.0, 10.0),
-            alpha_deg: rng.value(-30.0, 30.0),
-            beta_deg: rng.value(-30.0, 30.0),
-            de1_deg: rng.value(-30.0, 30.0),
-            de2_deg: rng.value(-30.0, 30.0),
-            dr_deg: rng.value(-30.0, 30.0),
-            altitude_km: rng.value(0.0, 80.0),
-            phi: rng.value(-0.5, 1.5),
-        }
-    }
-
-    /// The model evaluated as before the DAG: `Σ values[k] · CompiledTerm::eval` per coefficient.
-    fn reference_eval(m: &Model, x: &ModelInputs) -> [u64; 16] {
-        let vars = x.as_array();
-        let mut v = [0.0; 12];
-        for (o, c) in v.iter_mut().zip(m.coefficients().as_array()) {
-            if c.terms.is_empty() {
-                continue;
-            }
-            let list = TermList::from_strings(&c.terms, &VARIABLES).unwrap();
-            let mut s = 0.0;
-            for (w, t) in c.values.iter().zip(list.compiled()) {
-                s += w * t.eval(&vars);
-            }
-            *o = s;
-        }
-        let o = ModelOutputs::from_twelve(v);
-        bits(&o)
-    }
-
-    fn bits(o: &ModelOutputs) -> [u64; 16] {
-        o.as_pairs().map(|(_, v)| canon(v))
-    }
-
     /// The bits of `x`, every NaN as one: Rust leaves the sign and payload of a NaN result
     /// unspecified (the compiler may swap the operands of `a * b` with two NaNs, and x86 returns
     /// the first), so "bit-identical" means equal bits, or NaN for NaN.
-    fn canon(x: f64) -> u64 {
+    pub(crate) fn canon(x: f64) -> u64 {
         if x.is_nan() {
             f64::NAN.to_bits()
         } else {
             x.to_bits()
         }
-    }
-
-    /// Asserts that [`Model::eval`] (the paper-structure kernel where the model has that
-    /// structure) and [`Model::eval_dag`] give the bits of the per-term interpreter at `n`
-    /// random points (special values included).
-    pub(crate) fn assert_bit_identical(m: &Model, what: &str, n: usize, seed: u64) {
-        let mut rng = Rng(seed);
-        for i in 0..n {
-            let x = inputs(&mut rng);
-            let want = reference_eval(m, &x);
-            assert_eq!(bits(&m.eval(&x)), want, "{what}, point {i}: {x:?}");
-            assert_eq!(
-                bits(&m.eval_dag(&x)),
-                want,
-                "{what} (DAG), point {i}: {x:?}"
-            );
-        }
-    }
-
-    /// A model with the terms of `set` and random values (a fit's values are arbitrary numbers).
-    fn model_of(set: &FitSet, seed: u64) -> Model {
-        model_with(
-            COEFFICIENTS.map(|name| set.get(name).unwrap().terms.clone()),
-            seed,
-        )
-    }
-
-    /// A model with the term lists `lists` ([`COEFFICIENTS`] order) and random values.
-    fn model_with(lists: [Vec<String>; 12], seed: u64) -> Model {
-        let mut rng = Rng(seed);
-        let paper = Model::paper(&Readings::default());
-        let models = lists.map(|terms| {
-            let values = terms.iter().map(|_| rng.uniform(-2.0, 2.0)).collect();
-            CoefficientModel::new(terms, values, None)
-        });
-        Model::new(
-            "fit",
-            paper.vehicle.clone(),
-            paper.validity.clone(),
-            Coefficients::from_array(models),
-        )
-        .unwrap()
-    }
-
-    /// The pair sums with empty lists, one long list and odd lengths (pairs padded in either
-    /// lane), and the general path of a program of more than 256 slots.
-    #[test]
-    fn uneven_and_big_models_match_the_interpreter_bit_for_bit() {
-        let t = |s: &str| s.split(", ").map(String::from).collect::<Vec<_>>();
-        let mut lists: [Vec<String>; 12] = Default::default();
-        lists[1] = t(
-            "1, alpha_deg, mach*cos(beta_deg), sqrt(mach), phi*alpha_deg^3, \
-             de1_deg-de2_deg, dr_deg^2, altitude_km, mach^2, 1/mach, alpha_deg",
-        );
-        lists[4] = t("beta_deg, alpha_deg");
-        lists[7] = t("phi");
-        lists[10] = t("mach*alpha_deg, 1, cos(alpha_deg), sin(beta_deg), dr_deg/alpha_deg");
-        let m = model_with(lists.clone(), 5);
-        assert!(m.runs_small());
-        assert_bit_identical(&m, "uneven lists", 3000, 300);
-        // Two slots per term (a constant and a sum) past the first: over 256 in all.
-        lists[0] = (1..=150)
-            .map(|k| format!("(mach+{k}.5)*alpha_deg"))
-            .collect();
-        let m = model_with(lists, 6);
-        assert!(!m.runs_small());
-        assert_bit_identical(&m, "model of more than 256 slots", 1000, 301);
-    }
-
-    #[test]
-    fn paper_models_match_the_interpreter_bit_for_bit() {
-        let mut readings = vec![Readings::default()];
-        for pair in [
-            "angles=rad",
-            "c_le=ocr",
-            "c_le=sqrt",
-            "c_me=truncated",
-            "ct_last=linear",
-            "c_side_sign=-1",
-        ] {
-            let mut r = Readings::default();
-            r.set_pair(pair).unwrap();
-            readings.push(r);
-        }
-        for (i, r) in readings.iter().enumerate() {
-            let m = Model::paper(r);
-            assert_bit_identical(&m, &format!("paper {:?}", r.to_map()), 3000, 17 + i as u64);
-        }
-    }
-
-    #[test]
-    fn fitted_models_match_the_interpreter_bit_for_bit() {
-        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
-        for seed in 0..4 {
-            let extended = model_of(&ext, seed);
-            assert!(!extended.uses_paper_kernel());
-            assert_bit_identical(&extended, "extended fit set", 3000, 100 + seed);
-            let base = model_of(&FitSet::builtin(), seed);
-            // The built-in set is the paper structure: this runs the compiled kernel.
-            assert!(base.uses_paper_kernel());
-            assert_bit_identical(&base, "built-in fit set", 3000, 200 + seed);
-        }
-    }
-
-    /// Shared subexpressions are computed once: the extended set's 80 terms (about 190
-    /// operations term by term) take a few dozen nodes.
-    #[test]
-    fn the_extended_set_shares_its_subexpressions() {
-        let ext = FitSet::from_toml_str(EXTENDED_FITS_TOML).unwrap();
-        let lists: Vec<TermList> = COEFFICIENTS
-            .iter()
-            .map(|n| TermList::from_strings(&ext.get(n).unwrap().terms, &VARIABLES).unwrap())
-            .collect();
-        let p = Program::compile(
-            lists.iter().flat_map(|l| l.terms()).map(|t| &t.expr),
-            &VARIABLES,
-        )
-        .unwrap();
-        let n_terms: usize = lists.iter().map(TermList::len).sum();
-        assert_eq!(p.slots().len(), n_terms);
-        assert!(p.n_nodes() < 60, "{} nodes: {p:?}", p.n_nodes());
     }
 
     #[test]
@@ -1060,54 +904,6 @@ pub(crate) mod tests {
                 let got = buf[p.slots()[0] as usize];
                 let want = x.powi(std::hint::black_box(e));
                 assert_eq!(canon(got), canon(want), "{x:e}^{e}: {got:e} vs {want:e}");
-            }
-        }
-    }
-
-    #[test]
-    fn constants_fold_and_nodes_are_shared() {
-        let l = TermList::parse_with(
-            "2^-1*x, x^2, x^3*x^2, (x+1)*(x+1), sqrt(4)+x, cos(x_deg), cos(x_deg)^2",
-            &["x", "x_deg"],
-        )
-        .unwrap();
-        let p = Program::compile(l.terms().iter().map(|t| &t.expr), &["x", "x_deg"]).unwrap();
-        // 0.5*x, x^2 (shared with x^3), x^3, x^3*x^2, x+1, (x+1)*(x+1), 2+x, cos, cos^2.
-        assert_eq!(p.n_nodes(), 9, "{p:?}");
-        assert_eq!(p.consts, vec![2.0, 0.5, 1.0, 4.0]);
-        let vars = [1.7, 33.0];
-        let mut out = [0.0; 7];
-        l.eval_into(&vars, &mut out);
-        for (o, t) in out.iter().zip(l.compiled()) {
-            assert_eq!(canon(*o), canon(t.eval(&vars)));
-        }
-    }
-
-    proptest! {
-        /// Any term list over the term alphabet: `eval_into` and `dot` of the DAG give the
-        /// interpreter's bits (shorter `vars` included: missing values read 0).
-        #[test]
-        fn term_lists_match_the_interpreter(
-            s in "[a-z_0-9()+*/^, .E-]{0,60}",
-            a in -20.0f64..20.0,
-            b in -20.0f64..20.0,
-            w in -3.0f64..3.0,
-        ) {
-            if let Ok(l) = TermList::parse(&s) {
-                let all = [a, b, 0.5 * a - b, 3.0, -a * b, 1e-3 * b];
-                let vars: Vec<f64> = (0..l.names().len()).map(|k| all[k % all.len()]).collect();
-                for v in [&vars[..], &vars[..vars.len().saturating_sub(1)]] {
-                    let mut out = vec![0.0; l.len()];
-                    l.eval_into(v, &mut out);
-                    let mut s = 0.0;
-                    let values: Vec<f64> = (0..l.len()).map(|k| w + k as f64).collect();
-                    for ((o, t), c) in out.iter().zip(l.compiled()).zip(&values) {
-                        let r = t.eval(v);
-                        prop_assert_eq!(canon(*o), canon(r));
-                        s += c * r;
-                    }
-                    prop_assert_eq!(canon(l.dot(&values, v)), canon(s));
-                }
             }
         }
     }

@@ -20,80 +20,11 @@
 
 use crate::error::{Error, Result};
 use crate::fitset::Table;
+pub use crate::fitsfile::{RATE_COEFFICIENTS, RATES, RateFitSpec};
 use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
 use crate::model::VARIABLES;
 use crate::model2::{Angles, ExprModel};
 use crate::terms::TermList;
-use serde::Deserialize;
-
-/// The coefficients a rate term may add to (the aerodynamic ones of `ahv-model/2`).
-pub const RATE_COEFFICIENTS: [&str; 6] =
-    ["c_lift", "c_drag", "c_side", "c_roll", "c_pitch", "c_yaw"];
-
-/// The non-dimensional rates (`ahv-model/2` inputs): p b/2V, q c/2V, r b/2V.
-pub const RATES: [&str; 3] = ["p_hat", "q_hat", "r_hat"];
-
-/// One `[[rate]]` entry of a fits file.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RateFitSpec {
-    /// The coefficient the term adds to (one of [`RATE_COEFFICIENTS`]).
-    pub name: String,
-    /// The rate (one of [`RATES`]).
-    pub rate: String,
-    /// The aero-table column fitted; default `NAME_L` with L the rate's letter (`c_pitch_q`).
-    #[serde(default)]
-    pub target: Option<String>,
-    /// Terms over [`VARIABLES`], polynomial (no function calls).
-    pub terms: Vec<String>,
-}
-
-impl RateFitSpec {
-    /// The column fitted.
-    pub fn target(&self) -> String {
-        self.target
-            .clone()
-            .unwrap_or_else(|| format!("{}_{}", self.name, self.rate.chars().next().unwrap_or('q')))
-    }
-
-    /// Checks the names and that the terms parse over [`VARIABLES`] with no function calls.
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] naming the field.
-    pub fn check(&self) -> Result<()> {
-        if !RATE_COEFFICIENTS.contains(&self.name.as_str()) {
-            return Err(Error::invalid(
-                "fits file: rate name",
-                format!("{:?}", self.name),
-                format!("one of {}", RATE_COEFFICIENTS.join(", ")),
-            ));
-        }
-        if !RATES.contains(&self.rate.as_str()) {
-            return Err(Error::invalid(
-                format!("fits file: rate of {}", self.name),
-                format!("{:?}", self.rate),
-                format!("one of {}", RATES.join(", ")),
-            ));
-        }
-        TermList::from_strings(&self.terms, &VARIABLES)?;
-        for t in &self.terms {
-            let mut prev_alnum = false;
-            for ch in t.chars() {
-                if ch == '(' && prev_alnum {
-                    return Err(Error::invalid(
-                        format!("fits file: rate term of {}", self.name),
-                        format!("{t:?}"),
-                        "a polynomial of the variables (no function calls)",
-                    ));
-                }
-                if !ch.is_whitespace() {
-                    prev_alnum = ch.is_ascii_alphanumeric() || ch == '_';
-                }
-            }
-        }
-        Ok(())
-    }
-}
 
 /// A fitted rate term.
 #[derive(Clone, Debug)]
@@ -338,21 +269,6 @@ mod tests {
             assert!((m1.eval(&x)[4] - (0.06 + want)).abs() < 1e-14);
             assert!(m1.description.contains("c_pitch"));
         }
-    }
-
-    #[test]
-    fn a_fits_file_takes_rate_entries() {
-        let text = format!(
-            "{}\n[[rate]]\nname = \"c_pitch\"\nrate = \"q_hat\"\nterms = [\"1\", \"mach\", \"alpha_deg\"]\n\n[[rate]]\nname = \"c_roll\"\nrate = \"p_hat\"\ntarget = \"c_roll_p\"\nterms = [\"1\"]\n",
-            crate::fitset::BUILTIN_FITS_TOML
-        );
-        let set = crate::FitSet::from_toml_str(&text).unwrap();
-        assert_eq!(set.rate.len(), 2);
-        assert_eq!(set.rate[0].target(), "c_pitch_q");
-        assert_eq!(set.rate[1].target(), "c_roll_p");
-        assert!(crate::FitSet::builtin().rate.is_empty());
-        let bad = text.replace("\"p_hat\"", "\"x_hat\"");
-        assert!(crate::FitSet::from_toml_str(&bad).is_err());
     }
 
     #[test]

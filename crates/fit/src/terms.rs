@@ -35,70 +35,9 @@
 //! the degree rule is decided by variable names only.
 
 use crate::error::{Error, Result};
+pub use crate::expr::{Expr, Func, Func2};
 use crate::program::{Program, index_mask};
 use std::fmt;
-
-/// A function of the term language.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Func {
-    /// Square root.
-    Sqrt,
-    /// Cosine (degrees for `_deg` arguments).
-    Cos,
-    /// Sine (degrees for `_deg` arguments).
-    Sin,
-    /// Tangent (degrees for `_deg` arguments).
-    Tan,
-    /// Exponential eˣ.
-    Exp,
-    /// Natural logarithm.
-    Ln,
-    /// Absolute value.
-    Abs,
-}
-
-impl Func {
-    fn name(self) -> &'static str {
-        match self {
-            Func::Sqrt => "sqrt",
-            Func::Cos => "cos",
-            Func::Sin => "sin",
-            Func::Tan => "tan",
-            Func::Exp => "exp",
-            Func::Ln => "ln",
-            Func::Abs => "abs",
-        }
-    }
-
-    fn from_name(name: &str) -> Option<Func> {
-        Some(match name {
-            "sqrt" => Func::Sqrt,
-            "cos" => Func::Cos,
-            "sin" => Func::Sin,
-            "tan" => Func::Tan,
-            "exp" => Func::Exp,
-            "ln" => Func::Ln,
-            "abs" => Func::Abs,
-            _ => return None,
-        })
-    }
-
-    /// Whether the function takes an angle (and so a degree argument when the rule says so).
-    fn is_trig(self) -> bool {
-        matches!(self, Func::Cos | Func::Sin | Func::Tan)
-    }
-}
-
-/// A function of two arguments (the `ahv-model/2` expressions only, plus `x^y`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Func2 {
-    /// The smaller argument (`f64::min`: a NaN argument yields the other).
-    Min,
-    /// The larger argument (`f64::max`).
-    Max,
-    /// `a^b` for a non-constant exponent (`f64::powf`).
-    Pow,
-}
 
 /// Which language a text is parsed in (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -112,141 +51,6 @@ pub enum Dialect {
         /// Whether `cos`, `sin`, `tan` take degrees.
         trig_degrees: bool,
     },
-}
-
-/// The parsed form of one term (variables still by name).
-#[derive(Clone, Debug, PartialEq)]
-pub enum Expr {
-    /// A number.
-    Num(f64),
-    /// A variable by name.
-    Var(String),
-    /// Negation.
-    Neg(Box<Expr>),
-    /// Sum of two expressions.
-    Add(Box<Expr>, Box<Expr>),
-    /// Difference of two expressions.
-    Sub(Box<Expr>, Box<Expr>),
-    /// Product.
-    Mul(Box<Expr>, Box<Expr>),
-    /// Quotient.
-    Div(Box<Expr>, Box<Expr>),
-    /// Power with a constant exponent.
-    Pow(Box<Expr>, f64),
-    /// A function; `deg` is true when the argument is in degrees.
-    Call(Func, Box<Expr>, bool),
-    /// A function of two arguments.
-    Call2(Func2, Box<Expr>, Box<Expr>),
-}
-
-impl Expr {
-    fn collect_vars<'a>(&'a self, out: &mut Vec<&'a str>) {
-        match self {
-            Expr::Num(_) => {}
-            Expr::Var(n) => out.push(n),
-            Expr::Neg(a) | Expr::Pow(a, _) | Expr::Call(_, a, _) => a.collect_vars(out),
-            Expr::Add(a, b)
-            | Expr::Sub(a, b)
-            | Expr::Mul(a, b)
-            | Expr::Div(a, b)
-            | Expr::Call2(_, a, b) => {
-                a.collect_vars(out);
-                b.collect_vars(out);
-            }
-        }
-    }
-
-    /// Variables outside nested function calls (a function's result has no unit).
-    fn collect_vars_shallow<'a>(&'a self, out: &mut Vec<&'a str>) {
-        match self {
-            Expr::Num(_) | Expr::Call(..) | Expr::Call2(..) => {}
-            Expr::Var(n) => out.push(n),
-            Expr::Neg(a) | Expr::Pow(a, _) => a.collect_vars_shallow(out),
-            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
-                a.collect_vars_shallow(out);
-                b.collect_vars_shallow(out);
-            }
-        }
-    }
-
-    /// Precedence for printing: 1 sum, 2 product, 3 power/unary, 4 atom.
-    fn prec(&self) -> u8 {
-        match self {
-            Expr::Add(..) | Expr::Sub(..) | Expr::Neg(_) => 1,
-            Expr::Mul(..) | Expr::Div(..) => 2,
-            Expr::Pow(..) | Expr::Call2(Func2::Pow, ..) => 3,
-            Expr::Num(v) if *v < 0.0 => 1,
-            _ => 4,
-        }
-    }
-
-    fn fmt_in(&self, f: &mut fmt::Formatter<'_>, min_prec: u8) -> fmt::Result {
-        let paren = self.prec() < min_prec;
-        if paren {
-            f.write_str("(")?;
-        }
-        match self {
-            Expr::Num(v) => write!(f, "{v}")?,
-            Expr::Var(n) => f.write_str(n)?,
-            Expr::Neg(a) => {
-                f.write_str("-")?;
-                a.fmt_in(f, 2)?;
-            }
-            Expr::Add(a, b) => {
-                a.fmt_in(f, 1)?;
-                f.write_str("+")?;
-                b.fmt_in(f, 2)?;
-            }
-            Expr::Sub(a, b) => {
-                a.fmt_in(f, 1)?;
-                f.write_str("-")?;
-                b.fmt_in(f, 2)?;
-            }
-            Expr::Mul(a, b) => {
-                a.fmt_in(f, 2)?;
-                f.write_str("*")?;
-                b.fmt_in(f, 3)?;
-            }
-            Expr::Div(a, b) => {
-                a.fmt_in(f, 2)?;
-                f.write_str("/")?;
-                b.fmt_in(f, 3)?;
-            }
-            Expr::Pow(a, e) => {
-                a.fmt_in(f, 4)?;
-                write!(f, "^{e}")?;
-            }
-            Expr::Call(func, a, _) => {
-                write!(f, "{}(", func.name())?;
-                a.fmt_in(f, 0)?;
-                f.write_str(")")?;
-            }
-            Expr::Call2(Func2::Pow, a, b) => {
-                a.fmt_in(f, 4)?;
-                f.write_str("^(")?;
-                b.fmt_in(f, 0)?;
-                f.write_str(")")?;
-            }
-            Expr::Call2(func, a, b) => {
-                f.write_str(if *func == Func2::Min { "min(" } else { "max(" })?;
-                a.fmt_in(f, 0)?;
-                f.write_str(", ")?;
-                b.fmt_in(f, 0)?;
-                f.write_str(")")?;
-            }
-        }
-        if paren {
-            f.write_str(")")?;
-        }
-        Ok(())
-    }
-}
-
-impl fmt::Display for Expr {
-    /// Canonical text: parses back to the same expression.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.fmt_in(f, 0)
-    }
 }
 
 /// One parsed term: its text (as given, trimmed) and its expression.
@@ -1015,6 +819,7 @@ impl fmt::Display for TermList {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::program::tests::canon;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
 
@@ -1203,6 +1008,54 @@ mod tests {
                 let ea: Vec<&Expr> = l.terms().iter().map(|t| &t.expr).collect();
                 let eb: Vec<&Expr> = again.terms().iter().map(|t| &t.expr).collect();
                 prop_assert_eq!(ea, eb);
+            }
+        }
+    }
+
+    #[test]
+    fn constants_fold_and_nodes_are_shared() {
+        let l = TermList::parse_with(
+            "2^-1*x, x^2, x^3*x^2, (x+1)*(x+1), sqrt(4)+x, cos(x_deg), cos(x_deg)^2",
+            &["x", "x_deg"],
+        )
+        .unwrap();
+        let p = Program::compile(l.terms().iter().map(|t| &t.expr), &["x", "x_deg"]).unwrap();
+        // 0.5*x, x^2 (shared with x^3), x^3, x^3*x^2, x+1, (x+1)*(x+1), 2+x, cos, cos^2.
+        assert_eq!(p.n_nodes(), 9, "{p:?}");
+        assert_eq!(p.consts(), [2.0, 0.5, 1.0, 4.0]);
+        let vars = [1.7, 33.0];
+        let mut out = [0.0; 7];
+        l.eval_into(&vars, &mut out);
+        for (o, t) in out.iter().zip(l.compiled()) {
+            assert_eq!(canon(*o), canon(t.eval(&vars)));
+        }
+    }
+
+    proptest! {
+        /// Any term list over the term alphabet: `eval_into` and `dot` of the DAG give the
+        /// interpreter's bits (shorter `vars` included: missing values read 0).
+        #[test]
+        fn term_lists_match_the_interpreter(
+            s in "[a-z_0-9()+*/^, .E-]{0,60}",
+            a in -20.0f64..20.0,
+            b in -20.0f64..20.0,
+            w in -3.0f64..3.0,
+        ) {
+            if let Ok(l) = TermList::parse(&s) {
+                let all = [a, b, 0.5 * a - b, 3.0, -a * b, 1e-3 * b];
+                let vars: Vec<f64> = (0..l.names().len()).map(|k| all[k % all.len()]).collect();
+                for v in [&vars[..], &vars[..vars.len().saturating_sub(1)]] {
+                    let mut out = vec![0.0; l.len()];
+                    l.eval_into(v, &mut out);
+                    let mut s = 0.0;
+                    let values: Vec<f64> = (0..l.len()).map(|k| w + k as f64).collect();
+                    for ((o, t), c) in out.iter().zip(l.compiled()).zip(&values) {
+                        let r = t.eval(v);
+                        prop_assert_eq!(canon(*o), canon(r));
+                        s += c * r;
+                    }
+                    prop_assert_eq!(canon(l.dot(&values, v)), canon(s));
+                }
             }
         }
     }
