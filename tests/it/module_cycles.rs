@@ -35,7 +35,6 @@ const KNOWN: &[(&str, &[&str])] = &[
         "crates/aero/src",
         &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
     ),
-    ("crates/fit/src", &["fitset", "rates"]),
     ("crates/dynamics/src", &["scenario", "simulate"]),
 ];
 

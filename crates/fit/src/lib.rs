@@ -32,6 +32,8 @@
 //!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
 //! - [`constrained`]: equality/inequality constraints on coefficients or fitted values, and the
 //!   LASSO, as a clarabel QP.
+//! - [`columns`]: [`Table`], named numeric columns (the aero and engine tables the fits read),
+//!   and the design of a term list on it; [`fitset`] re-exports it.
 //! - [`fitset`]: the twelve fits as data (`data/fits.toml`), [`fit_all`] into a [`Model`], and
 //!   the Markdown report with a Table 5-style RE table.
 //! - [`fitsfile`]: the fits file itself ([`FitSet`]: the `[[fit]]` and `[[rate]]` entries, the
@@ -58,6 +60,7 @@
 //! ```
 
 pub mod any;
+pub mod columns;
 pub mod constrained;
 #[cfg(test)]
 mod dag_tests;

@@ -18,8 +18,8 @@
 //! in the expression. The terms must be polynomials of the variables (no functions: the
 //! trigonometric-unit rule of the `--terms` language differs from the model files').
 
+use crate::columns::Table;
 use crate::error::{Error, Result};
-use crate::fitset::Table;
 pub use crate::fitsfile::{RATE_COEFFICIENTS, RATES, RateFitSpec};
 use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
 use crate::model::VARIABLES;
