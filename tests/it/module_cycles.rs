@@ -35,7 +35,6 @@ const KNOWN: &[(&str, &[&str])] = &[
         "crates/aero/src",
         &["cases", "config", "rates", "sweep", "vehicle", "viscous"],
     ),
-    ("crates/dynamics/src", &["scenario", "simulate"]),
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {

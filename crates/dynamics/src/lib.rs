@@ -79,6 +79,7 @@ pub mod mcap_log;
 pub mod model;
 pub mod scenario;
 pub mod simulate;
+pub mod tracking;
 pub mod trim;
 
 pub use environment::{AtmosphereModel, Environment};

@@ -245,7 +245,7 @@ pub enum SimStatus {
     /// The model has no value at the current point (a table model's hole).
     NoData,
     /// Reached the duration off its command: a commanded step whose final state is outside
-    /// the tolerances of [`crate::scenario::TrackingReport::tracked`] (set on the summary by
+    /// the tolerances of [`crate::tracking::TrackingReport::tracked`] (set on the summary by
     /// [`SimulationSummary::with_tracking`]; the reason in `detail`).
     NotTracked,
 }
@@ -333,7 +333,7 @@ pub struct SimulationSummary {
     pub trim: crate::trim::TrimReport,
     /// A commanded step's command and tracking errors at `t_end_s`
     /// ([`crate::scenario::TrackingController::report`]); `None` without a step.
-    pub tracking: Option<crate::scenario::TrackingReport>,
+    pub tracking: Option<crate::tracking::TrackingReport>,
     /// Where the run (and, prefixed `trim:`, the trim it started from) left the model's
     /// validity: the model extrapolates there. Empty inside.
     pub warnings: Vec<String>,
@@ -342,7 +342,7 @@ pub struct SimulationSummary {
 impl SimulationSummary {
     /// This summary with a commanded step's tracking report: a run that reached its duration
     /// but ended off its command becomes `not_tracked`, with the report's reason as `detail`.
-    pub fn with_tracking(mut self, tracking: crate::scenario::TrackingReport) -> Self {
+    pub fn with_tracking(mut self, tracking: crate::tracking::TrackingReport) -> Self {
         if self.status == SimStatus::Completed && !tracking.tracked {
             self.status = SimStatus::NotTracked;
             self.detail = tracking.reason.clone();
