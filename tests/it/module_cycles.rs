@@ -24,16 +24,9 @@ const CRATES: [&str; 9] = [
     "crates/python/src",
 ];
 
-/// The circles known today, per crate root: each a set of top-level modules.
-const KNOWN: &[(&str, &[&str])] = &[
-    (
-        "crates/fit/src",
-        &[
-            "fitset", "kernel", "model", "model2", "paper", "program", "rates", "terms",
-        ],
-    ),
-    ("crates/dynamics/src", &["scenario", "simulate"]),
-];
+/// The circles known today, per crate root: each a set of top-level modules. None are left
+/// (issue 25 broke the last ones); the list stays so that the test's rule reads as before.
+const KNOWN: &[(&str, &[&str])] = &[];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<_> = std::fs::read_dir(dir)

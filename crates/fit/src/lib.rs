@@ -7,11 +7,16 @@
 //! - [`terms`]: the `--terms` language (INTERFACE.md), parsed once and compiled into one
 //!   expression DAG per term list (shared subexpressions computed once); evaluating a row does no
 //!   string work.
+//! - [`expr`]: the expression tree ([`Expr`](expr::Expr)) that the parser of [`terms`] builds and
+//!   the expression DAG compiles; [`terms`] re-exports it.
 //! - [`model`]: the `ahv-model/1` file ([`Model`], [`VehicleData`], [`Validity`]), evaluation of
 //!   the twelve coefficients of Eqs. 2–13 and the totals of Eqs. 14–17:
 //!   `C_L = C_La + C_Le`, `C_D = C_Da + C_De`, `C_m = C_ma + C_me`, `C_T = C_Tc + C_Tn`; the
 //!   twelve term lists are compiled into one DAG, so [`Model::eval`] computes each shared
 //!   subexpression once.
+//! - [`model_data`]: the plain data of a model file, shared by the model formats and the fits
+//!   ([`VARIABLES`], [`COEFFICIENTS`], [`VehicleData`], [`Validity`], [`Coefficients`],
+//!   [`ModelInputs`], [`ModelOutputs`]); [`model`] re-exports it.
 //! - [`kernel`]: compiled code for the paper's term structure (the built-in fit set), which
 //!   [`Model::eval`] runs instead of the DAG when a model has that structure (the same bits).
 //! - [`model2`]: the `ahv-model/2` file ([`ExprModel`]): one expression per coefficient over
@@ -27,8 +32,12 @@
 //!   of Eq. 1 (`RE = ‖u − û‖₂/‖u‖₂ · 100 %`), max abs error, R², k-fold CV RE, condition number.
 //! - [`constrained`]: equality/inequality constraints on coefficients or fitted values, and the
 //!   LASSO, as a clarabel QP.
+//! - [`columns`]: [`Table`], named numeric columns (the aero and engine tables the fits read),
+//!   and the design of a term list on it; [`fitset`] re-exports it.
 //! - [`fitset`]: the twelve fits as data (`data/fits.toml`), [`fit_all`] into a [`Model`], and
 //!   the Markdown report with a Table 5-style RE table.
+//! - [`fitsfile`]: the fits file itself ([`FitSet`]: the `[[fit]]` and `[[rate]]` entries, the
+//!   built-in and extended sets), which the [`kernel`] reads; [`fitset`] and [`rates`] re-export it.
 //! - [`search`]: model-structure search: per coefficient a symmetric candidate library, orthogonal
 //!   matching pursuit (Gram/Cholesky updates) stopped by grouped K-fold cross-validation.
 //! - [`validate`]: off-grid validation of a model (RE, largest error and where) on tables
@@ -51,14 +60,20 @@
 //! ```
 
 pub mod any;
+pub mod columns;
 pub mod constrained;
+#[cfg(test)]
+mod dag_tests;
 pub mod error;
 pub mod export;
+pub mod expr;
 pub mod fitset;
+pub mod fitsfile;
 pub mod kernel;
 pub mod lstsq;
 pub mod model;
 pub mod model2;
+pub mod model_data;
 pub mod paper;
 mod program;
 pub mod rates;

@@ -39,6 +39,28 @@ fn pool(threads: i64) -> PyResult<Arc<rayon::ThreadPool>> {
     Ok(p)
 }
 
+/// Checks a thread count as every front end does (`ahv::request::check_threads`): an integer
+/// 1 to 1024 (not a bool, not a float).
+#[pyfunction]
+fn _check_threads(threads: &Bound<'_, PyAny>) -> PyResult<usize> {
+    let int = if threads.is_instance_of::<pyo3::types::PyBool>() {
+        None
+    } else {
+        threads.extract::<i64>().ok()
+    };
+    match int {
+        Some(n) => ahv::request::check_threads(n).map_err(|e| InputError::new_err(e.0)),
+        None => Err(InputError::new_err(
+            ahv::request::invalid(
+                "threads",
+                threads.repr()?,
+                "an integer 1 to 1024 (or None for one thread per core)",
+            )
+            .0,
+        )),
+    }
+}
+
 /// Reads and validates a study file; returns its plan and its number of chunks.
 ///
 /// Parameters
@@ -377,6 +399,7 @@ fn _pareto_front(points: Vec<(f64, f64)>, senses: (String, String)) -> PyResult<
 
 /// Adds the functions to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_check_threads, m)?)?;
     m.add_function(wrap_pyfunction!(_study_plan, m)?)?;
     m.add_function(wrap_pyfunction!(_study_run_chunk, m)?)?;
     m.add_function(wrap_pyfunction!(_study_chunk_ok, m)?)?;

@@ -102,10 +102,10 @@ def test_threads_give_the_same_bytes(local_run, tmp_path):
     assert one == ahv._ahv._study_run_chunk(plan, 1, 3) == ahv._ahv._study_run_chunk(plan, 1)
     assert one == (out / "chunks" / "chunk_000001.json").read_text()
     for bad in [0, -1, 1025]:
-        with pytest.raises(ahv.InputError, match=f"threads: {bad} \\(allowed: 1 to 1024"):
+        with pytest.raises(ahv.InputError, match=f"^threads = {bad}: allowed 1 to 1024"):
             ahv._ahv._study_run_chunk(plan, 0, bad)
     for bad in [0, 1025, 2.0, True]:
-        with pytest.raises(ahv.InputError, match=r"threads: .* \(allowed: an integer 1 to 1024"):
+        with pytest.raises(ahv.InputError, match=r"^threads = .*: allowed (an integer )?1 to 1024"):
             ahv.study.run(study, out=tmp_path / "bad", threads=bad)
 
 

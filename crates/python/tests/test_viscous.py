@@ -58,7 +58,7 @@ def test_viscous_bad_input_raises():
     with pytest.raises(ahv.InputError, match="emissivity"):
         ahv.aero_point(v, mach=6.0, alpha_deg=2.0, viscous=True, altitude_km=26.0,
                        wall_temperature_k=300.0, emissivity=0.8)
-    with pytest.raises(ahv.InputError, match="viscous=True"):
+    with pytest.raises(ahv.InputError, match="allowed only with viscous"):
         ahv.aero_point(v, mach=6.0, alpha_deg=2.0, altitude_km=26.0)
     with pytest.raises(ahv.InputError, match="altitude_km"):
         ahv.aero_sweep(v, mach=[6.0], alpha_deg=[0.0], viscous=True)

@@ -371,6 +371,7 @@ def engine_sweep(
 
 # --- study (the chunk-level calls under the pure-Python `ahv.study`) ---
 __all__ += [
+    "_check_threads",
     "_study_plan",
     "_study_run_chunk",
     "_study_chunk_ok",
@@ -383,6 +384,8 @@ __all__ += [
     "_pareto_front",
 ]
 
+def _check_threads(threads: object) -> int:
+    """A thread count, checked as every front end checks it: an integer 1 to 1024."""
 def _study_plan(path: str | PathLike[str]) -> tuple[str, int]:
     """Reads and validates a study file: its plan (JSON text) and number of chunks."""
 def _study_run_chunk(plan_json: str, chunk: int, threads: int | None = None) -> str:

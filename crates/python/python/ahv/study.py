@@ -118,10 +118,8 @@ def run(
     >>> r = ahv.study.run("study.toml", out="study_out")  # doctest: +SKIP
     >>> ahv.study.table("study_out").shape  # doctest: +SKIP
     """
-    if threads is not None and (
-        isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024
-    ):
-        raise InputError(f"threads: {threads!r} (allowed: an integer 1 to 1024, or None)")
+    if threads is not None:
+        _ahv._check_threads(threads)
     plan, n = _ahv._study_plan(os.fspath(path))
     out = Path(out)
     if out.exists() and not out.is_dir():
@@ -316,8 +314,7 @@ def raise_if_bad_threads(threads: Any) -> None:
     ahv.InputError
         Unless ``threads`` is an integer 1 to 1024 (naming the value and the range).
     """
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024:
-        raise InputError(f"threads: {threads!r} (allowed: an integer 1 to 1024, or None)")
+    _ahv._check_threads(threads)
 
 
 def optimize(
