@@ -1,5 +1,5 @@
 //! The files of `ahv corridor` and `ahv simulate`: the corridor CSV and its Fig. 7 picture, the
-//! MCAP log of a simulation and its time histories (SVG).
+//! MCAP log of a simulation and its time histories (SVG), and the Monte Carlo's dispersion plot.
 
 use crate::dynamics::corridor::{CorridorCell, CorridorOptions, boundaries};
 use crate::dynamics::eom::Vehicle6Dof;
@@ -309,4 +309,61 @@ pub fn simulate_to_files(
     let bytes = log.finish().map_err(dyn_err)?.into_inner();
     super::write_file(out, &bytes)?;
     Ok(summary)
+}
+
+/// The dispersion plot of a Monte Carlo: altitude and speed of every run against time, and the
+/// final altitude error against the C_L factor.
+pub fn dispersion_svg(
+    r: &crate::montecarlo::MonteCarloReport,
+    histories: &[crate::montecarlo::History],
+) -> anyhow::Result<String> {
+    let runs = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Series> {
+        histories
+            .iter()
+            .map(|h| Series {
+                label: String::new(),
+                points: h.iter().map(|p| (p.0, f(p))).collect(),
+                markers: false,
+            })
+            .collect()
+    };
+    let panels = vec![
+        Panel {
+            title: format!("altitude, {} dispersed runs", r.runs),
+            x_label: "t [s]".into(),
+            y_label: "H [m]".into(),
+            series: runs(&|p| p.1),
+        },
+        Panel {
+            title: "speed".into(),
+            x_label: "t [s]".into(),
+            y_label: "V [m/s]".into(),
+            series: runs(&|p| p.2),
+        },
+        Panel {
+            title: "final altitude error against the C_L factor".into(),
+            x_label: "C_L factor [-]".into(),
+            y_label: "H - H_ref at the end [m]".into(),
+            series: vec![Series {
+                label: "completed runs".into(),
+                points: r
+                    .cases
+                    .iter()
+                    .filter(|c| c.status.as_str() == "completed")
+                    .map(|c| (c.c_lift_factor, c.altitude_error_m))
+                    .collect(),
+                markers: true,
+            }],
+        },
+    ];
+    panels_svg(
+        &format!(
+            "ahv simulate --monte-carlo {}: seed {}, sigma C_L {} C_D {} C_T {} C_m {}",
+            r.runs, r.seed, r.sigma.c_lift, r.sigma.c_drag, r.sigma.c_thrust, r.sigma.c_pitch
+        ),
+        &panels,
+        3,
+        480,
+        320,
+    )
 }

@@ -13,9 +13,12 @@
 //! - [`aero`]: the viscous and rate options of the aero commands.
 //! - [`dynamics`]: the vehicle options, the heating model, the corridor limits and the
 //!   simulation's controller, inputs and gusts.
+//! - [`fit`]: the twelve fits (folds, fit set or structure search), the CSV tables they read,
+//!   and the report's held-out RE and control-effect sections.
 
 pub mod aero;
 pub mod dynamics;
+pub mod fit;
 
 use crate::error::InputError;
 use std::path::Path;
@@ -52,6 +55,9 @@ pub fn defaults() -> Vec<(&'static str, serde_json::Value)> {
         ("sigma_drag", json!(sigma.c_drag)),
         ("sigma_thrust", json!(sigma.c_thrust)),
         ("sigma_pitch", json!(sigma.c_pitch)),
+        ("folds", json!(fit::DEFAULT_FOLDS)),
+        ("max_terms", json!(fit::DEFAULT_MAX_TERMS)),
+        ("degree", json!(fit::DEFAULT_DEGREE)),
     ]
 }
 

@@ -12,7 +12,6 @@ use ahv::fit::AnyModel;
 use ahv::montecarlo::Dispersion;
 use ahv::outputs::dynamics::{corridor_csv, corridor_svg, simulate_to_files};
 use ahv::pipeline::{Control, FlightModel};
-use ahv::plot::{Panel, Series, panels_svg};
 use ahv::request::dynamics::{
     self as request, CorridorLimits, DEFAULT_DT_S, DEFAULT_HEATING_MAX_W_M2, DEFAULT_Q_MAX_PA,
     DEFAULT_RAMP_S, DEFAULT_RATE_HZ, DEFAULT_SEED, DEFAULT_STEP_TIME_S, HeatingKind,
@@ -497,63 +496,6 @@ pub(crate) struct SimulateArgs {
     json: bool,
 }
 
-/// The dispersion plot of a Monte Carlo: altitude and speed of every run against time, and the
-/// final altitude error against the C_L factor.
-fn dispersion_svg(
-    r: &ahv::montecarlo::MonteCarloReport,
-    histories: &[ahv::montecarlo::History],
-) -> Result<String> {
-    let runs = |f: &dyn Fn(&(f64, f64, f64)) -> f64| -> Vec<Series> {
-        histories
-            .iter()
-            .map(|h| Series {
-                label: String::new(),
-                points: h.iter().map(|p| (p.0, f(p))).collect(),
-                markers: false,
-            })
-            .collect()
-    };
-    let panels = vec![
-        Panel {
-            title: format!("altitude, {} dispersed runs", r.runs),
-            x_label: "t [s]".into(),
-            y_label: "H [m]".into(),
-            series: runs(&|p| p.1),
-        },
-        Panel {
-            title: "speed".into(),
-            x_label: "t [s]".into(),
-            y_label: "V [m/s]".into(),
-            series: runs(&|p| p.2),
-        },
-        Panel {
-            title: "final altitude error against the C_L factor".into(),
-            x_label: "C_L factor [-]".into(),
-            y_label: "H - H_ref at the end [m]".into(),
-            series: vec![Series {
-                label: "completed runs".into(),
-                points: r
-                    .cases
-                    .iter()
-                    .filter(|c| c.status.as_str() == "completed")
-                    .map(|c| (c.c_lift_factor, c.altitude_error_m))
-                    .collect(),
-                markers: true,
-            }],
-        },
-    ];
-    panels_svg(
-        &format!(
-            "ahv simulate --monte-carlo {}: seed {}, sigma C_L {} C_D {} C_T {} C_m {}",
-            r.runs, r.seed, r.sigma.c_lift, r.sigma.c_drag, r.sigma.c_thrust, r.sigma.c_pitch
-        ),
-        &panels,
-        3,
-        480,
-        320,
-    )
-}
-
 /// `START_S:DURATION_S:AMPLITUDE_M_S`.
 fn parse_gust(text: &str) -> Result<Gust> {
     let n: Option<Vec<f64>> = text
@@ -658,8 +600,11 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
         &crate::util::CliProgress,
     )?;
     if let (Some((report, histories)), Some(p)) = (&mc, &a.dispersion_plot) {
-        atomic_write(p, dispersion_svg(report, histories)?.as_bytes())
-            .with_context(|| format!("writing {}", p.display()))?;
+        atomic_write(
+            p,
+            ahv::outputs::dynamics::dispersion_svg(report, histories)?.as_bytes(),
+        )
+        .with_context(|| format!("writing {}", p.display()))?;
     }
     let mc = mc.map(|(report, _)| report);
     crate::util::warn(&res.warnings);

@@ -1,9 +1,9 @@
 //! `ahv model paper | eval | table` (issues 5, 17): the paper's published Eqs. 2-13 as a model
 //! file, the evaluation of a model file at one point, and table models of the databases.
 
-use crate::util::{atomic_write, input_error, print_json, print_text};
+use crate::util::{atomic_write, print_json, print_text};
 use ahv::fit::table::{AERO_AXES, AERO_COLUMNS, ENGINE_AXES, ENGINE_COLUMNS};
-use ahv::fit::{AnyModel, Grid, Model, ModelInputs, READINGS, Readings, TableModel};
+use ahv::fit::{AnyModel, Model, ModelInputs, READINGS, Readings, TableModel};
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
@@ -155,103 +155,7 @@ pub(crate) fn run(cmd: ModelCommand) -> Result<()> {
     }
 }
 
-/// Reads a database CSV into a grid over `axes` with value columns `columns`; with
-/// `status`, a row whose `status` is not `ok` is a hole (and an empty value cell is one too).
-fn read_grid(
-    path: &std::path::Path,
-    axes: &[&str],
-    columns: &[&str],
-    status: bool,
-) -> Result<Grid> {
-    let bad = |e: &dyn std::fmt::Display| input_error(format!("{}: {e}", path.display()));
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| bad(&e))?;
-    let header: Vec<String> = rdr
-        .headers()
-        .map_err(|e| bad(&e))?
-        .iter()
-        .map(str::to_string)
-        .collect();
-    let find = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            input_error(format!(
-                "{}: no column `{name}` (a table model needs {} and {})",
-                path.display(),
-                axes.join(", "),
-                columns.join(", ")
-            ))
-        })
-    };
-    let ax: Vec<usize> = axes.iter().map(|n| find(n)).collect::<Result<_>>()?;
-    let co: Vec<usize> = columns.iter().map(|n| find(n)).collect::<Result<_>>()?;
-    let st = if status { Some(find("status")?) } else { None };
-    let mut coords: Vec<Vec<f64>> = vec![Vec::new(); axes.len()];
-    let mut values: Vec<Vec<Option<f64>>> = vec![Vec::new(); columns.len()];
-    for (r, rec) in rdr.records().enumerate() {
-        let rec = rec.map_err(|e| bad(&e))?;
-        for (k, &i) in ax.iter().enumerate() {
-            let cell = rec.get(i).unwrap_or("");
-            let v = cell
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    input_error(format!(
-                        "{}: row {}, column {}: {cell:?} is not a finite number",
-                        path.display(),
-                        r + 1,
-                        axes[k]
-                    ))
-                })?;
-            coords[k].push(v);
-        }
-        let ok = st.is_none_or(|i| rec.get(i) == Some("ok"));
-        for (k, &i) in co.iter().enumerate() {
-            let cell = rec.get(i).unwrap_or("");
-            let v = if ok && !cell.is_empty() {
-                Some(
-                    cell.parse::<f64>()
-                        .ok()
-                        .filter(|v| v.is_finite())
-                        .ok_or_else(|| {
-                            input_error(format!(
-                                "{}: row {}, column {}: {cell:?} is not a finite number",
-                                path.display(),
-                                r + 1,
-                                columns[k]
-                            ))
-                        })?,
-                )
-            } else {
-                None
-            };
-            values[k].push(v);
-        }
-    }
-    let refs: Vec<&[f64]> = coords.iter().map(Vec::as_slice).collect();
-    Grid::from_rows(axes, &refs, columns, &values)
-        .map_err(|e| fit_error(e).context(path.display().to_string()))
-}
-
-/// The table model of database CSVs (`ahv model table`) with `vehicle`.
-pub(crate) fn table_model_of(
-    aero: &std::path::Path,
-    engine: Option<&std::path::Path>,
-    vehicle: ahv::fit::VehicleData,
-) -> Result<TableModel> {
-    let a = read_grid(aero, &AERO_AXES, &AERO_COLUMNS, false)?;
-    let e = match engine {
-        Some(p) => Some(read_grid(p, &ENGINE_AXES, &ENGINE_COLUMNS, true)?),
-        None => None,
-    };
-    let source = match engine {
-        Some(e) => format!("table: {} + {}", aero.display(), e.display()),
-        None => format!("table: {}", aero.display()),
-    };
-    TableModel::new(source, vehicle, a, e).map_err(fit_error)
-}
+use ahv::request::fit::read_grid;
 
 fn run_table(a: TableArgs) -> Result<()> {
     let aero = read_grid(&a.aero, &AERO_AXES, &AERO_COLUMNS, false)?;

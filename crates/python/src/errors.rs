@@ -95,3 +95,14 @@ pub(crate) fn pipeline_error(e: ahv::pipeline::Error) -> PyErr {
         AhvError::new_err(e.to_string())
     }
 }
+
+/// A library front-end error (`anyhow`, as `ahv::request` and `ahv::reproduce` return): bad
+/// input (an `ahv::error::InputError` in its chain) → `InputError`, the rest → `AhvError`; the
+/// message is the whole chain.
+pub(crate) fn anyhow_error(e: anyhow::Error) -> PyErr {
+    if ahv::error::is_input(&e) {
+        InputError::new_err(format!("{e:#}"))
+    } else {
+        AhvError::new_err(format!("{e:#}"))
+    }
+}

@@ -5,9 +5,10 @@ use crate::convert::{json_to_py, report_to_py};
 use crate::errors::fit_error;
 use ahv::fit::search::SearchOptions;
 use ahv::fit::{
-    AnyModel, ConstrainedOptions, Constraint, ConstraintKind, Design, FitOptions, FitSet,
-    FitStatus, Lasso, Model, ModelInputs, Readings, Table, TermList, VehicleData,
+    AnyModel, ConstrainedOptions, Constraint, ConstraintKind, Design, FitOptions, FitStatus, Lasso,
+    Model, ModelInputs, Readings, Table, TermList,
 };
+use ahv::request::fit::{DEFAULT_DEGREE, DEFAULT_FOLDS, DEFAULT_MAX_TERMS, FitRequest};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyRuntimeWarning;
 use pyo3::prelude::*;
@@ -509,13 +510,13 @@ impl PyModel {
 /// RuntimeWarning
 ///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
+#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=12, degree=3)")]
 #[allow(clippy::too_many_arguments)]
 fn fit(
     py: Python<'_>,
     aero_table: &Bound<'_, PyDict>,
     engine_table: &Bound<'_, PyDict>,
-    folds: usize,
+    folds: i64,
     fits_toml: Option<String>,
     search: bool,
     max_terms: usize,
@@ -531,44 +532,31 @@ fn fit_tables<'py>(
     py: Python<'py>,
     aero_table: &Bound<'py, PyDict>,
     engine_table: &Bound<'py, PyDict>,
-    folds: usize,
+    folds: i64,
     fits_toml: Option<String>,
     search: Option<(usize, u32)>,
 ) -> PyResult<(PyModel, Bound<'py, PyDict>)> {
     let aero = read_table(aero_table, false)?;
     let engine = read_table(engine_table, true)?;
-    let opts = FitOptions {
+    let folds = ahv::request::fit::check_folds(folds).map_err(|e| input(e.0))?;
+    let (max_terms, degree) = search.unwrap_or((DEFAULT_MAX_TERMS, DEFAULT_DEGREE));
+    let req = FitRequest::new(
         folds,
-        ..Default::default()
-    };
-    let (all, searches) = match search {
-        Some((max_terms, degree)) => {
-            if fits_toml.is_some() {
-                return Err(input("search=True and fits_toml: give one of the two"));
-            }
-            let so = SearchOptions {
-                max_terms,
-                degree,
-                folds,
-                mass_flow_scale: None,
-            };
-            so.check().map_err(fit_error)?;
-            let s = py
-                .detach(|| ahv::fitcheck::search_tables(&aero, &engine, &so, &opts))
-                .map_err(crate::errors::pipeline_error)?;
-            (s.fits, s.searches)
-        }
-        None => {
-            let set = match fits_toml {
-                Some(t) => FitSet::from_toml_str(&t).map_err(fit_error)?,
-                None => FitSet::builtin(),
-            };
-            let all = py
-                .detach(|| ahv::fit::fit_all(&aero, &engine, &set, VehicleData::paper(43.0), &opts))
-                .map_err(fit_error)?;
-            (all, Vec::new())
-        }
-    };
+        fits_toml.as_deref(),
+        search.is_some(),
+        max_terms,
+        degree,
+        false,
+    )
+    .map_err(crate::errors::anyhow_error)?;
+    let fits = py
+        .detach(|| {
+            req.run(&aero, &engine, false, &|what| {
+                format!("{what} on two tables")
+            })
+        })
+        .map_err(crate::errors::anyhow_error)?;
+    let (all, searches) = (fits.model, fits.searches);
     warn_all(py, &all.model.warnings)?;
     let mut r = all.report(&aero, &engine);
     r.search = searches;
@@ -625,13 +613,13 @@ fn fit_tables<'py>(
 /// RuntimeWarning
 ///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=5, fits_toml=None, search=false, max_terms=12, degree=3))]
+#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=12, degree=3)")]
 #[allow(clippy::too_many_arguments)]
 fn fit_with_report<'py>(
     py: Python<'py>,
     aero_table: &Bound<'py, PyDict>,
     engine_table: &Bound<'py, PyDict>,
-    folds: usize,
+    folds: i64,
     fits_toml: Option<String>,
     search: bool,
     max_terms: usize,

@@ -1,7 +1,7 @@
 //! `ahv.reproduce` (issue 25): the files and `report.md` of `ahv reproduce`, from the same
 //! library call (`ahv::reproduce::reproduce`), without progress bars and with the GIL released.
 
-use crate::errors::{AhvError, InputError};
+use crate::errors::InputError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
@@ -64,13 +64,7 @@ fn reproduce<'py>(
     };
     let r = py
         .detach(|| ahv::reproduce::reproduce(&req, &ahv::progress::NoProgress))
-        .map_err(|e| {
-            if ahv::error::is_input(&e) {
-                InputError::new_err(format!("{e:#}"))
-            } else {
-                AhvError::new_err(format!("{e:#}"))
-            }
-        })?;
+        .map_err(crate::errors::anyhow_error)?;
     let d = PyDict::new(py);
     d.set_item("out", r.out.display().to_string())?;
     d.set_item("markdown", r.markdown_path.display().to_string())?;

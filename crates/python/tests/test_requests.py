@@ -179,7 +179,7 @@ def test_defaults_are_one_list():
     assert checked >= 20, checked
     # And the CLI's --help shows the same.
     shown = 0
-    for args in (["aero", "point"], ["aero", "sweep"], ["aero", "surface"], ["corridor"], ["simulate"]):
+    for args in (["aero", "point"], ["aero", "sweep"], ["aero", "surface"], ["corridor"], ["simulate"], ["fit"]):
         for field, v in help_defaults(args).items():
             if field in d:
                 assert same(v, d[field]), (args, field, v, d[field])
