@@ -101,6 +101,9 @@ impl EngineDatabase {
         Table::new(cols).map_err(Error::wrap(Step::Fit))
     }
 
+    /// The value columns defined on every row whatever its status (the free stream's).
+    pub const ALWAYS_DEFINED: [&'static str; 1] = ["dynamic_pressure_pa"];
+
     /// CSV header of [`EngineDatabase::to_csv`] (the contract's columns, then the extras; the
     /// last, `mode`, is `scram`/`ram` on `ok` rows and empty otherwise).
     pub const CSV_HEADER: &'static str = "mach,alpha_deg,beta_deg,altitude_km,phi,c_thrust_c,c_thrust_n,c_lift_e,c_drag_e,c_pitch_e,fuel_flow_kg_s,status,thrust_uninstalled_n,thrust_afterbody_n,thrust_n,isp_s,air_mass_flow_kg_s,dynamic_pressure_pa,phi_choke,mode";

@@ -11,6 +11,7 @@ use ahv_dynamics::corridor::CorridorOptions;
 use ahv_dynamics::eom::{HeatingModel, VehicleOptions};
 use ahv_dynamics::scenario::StepCommand;
 use ahv_dynamics::simulate::{Gust, InputChannel, InputEvent, InputShape, SimOptions};
+use ahv_dynamics::trim::TrimAxes;
 
 /// Nose radius of the Sutton–Graves and Fay–Riddell heating rates when none is given \[m\].
 pub const DEFAULT_NOSE_RADIUS_M: f64 = 0.1;
@@ -80,6 +81,18 @@ impl std::fmt::Display for HeatingKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.as_str())
     }
+}
+
+/// The trim's axes from their word: `full` (all six equations) or `longitudinal`.
+///
+/// # Errors
+/// Any other word.
+pub fn trim_axes(word: &str) -> Result<TrimAxes, InputError> {
+    TrimAxes::WORDS
+        .iter()
+        .position(|w| *w == word)
+        .map(|k| [TrimAxes::Full, TrimAxes::Longitudinal][k])
+        .ok_or_else(|| invalid("axes", format!("{word:?}"), "full or longitudinal"))
 }
 
 /// The vehicle switches every dynamics command takes.
@@ -466,6 +479,19 @@ mod tests {
                 .unwrap_err()
                 .0
                 .starts_with("heating = \"hot\"")
+        );
+    }
+
+    #[test]
+    fn trim_axes_words_round_trip() {
+        for w in TrimAxes::WORDS {
+            assert_eq!(trim_axes(w).unwrap().as_str(), w);
+        }
+        assert!(
+            trim_axes("lateral")
+                .unwrap_err()
+                .0
+                .starts_with("axes = \"lateral\"")
         );
     }
 

@@ -6,7 +6,7 @@ use ahv::dynamics::corridor::{CorridorSummary, EngineOperability, corridor_point
 use ahv::dynamics::eom::Vehicle6Dof;
 use ahv::dynamics::linearize::linearize;
 use ahv::dynamics::simulate::{Gust, InputEvent, InputShape};
-use ahv::dynamics::trim::{TrimAxes, TrimOptions, TrimResult, trim};
+use ahv::dynamics::trim::{TrimOptions, TrimResult, trim};
 use ahv::error::dynamics_error as dyn_err;
 use ahv::fit::AnyModel;
 use ahv::montecarlo::Dispersion;
@@ -19,7 +19,7 @@ use ahv::request::dynamics::{
 };
 use ahv::request::{read_valid_config, thread_pool};
 use anyhow::{Context, Result};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -59,12 +59,6 @@ pub(crate) struct VehicleArgs {
         default_value = "default"
     )]
     heating_vehicle: String,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Axes {
-    Full,
-    Longitudinal,
 }
 
 fn load(v: &VehicleArgs) -> Result<(AnyModel, Vehicle6Dof)> {
@@ -112,21 +106,18 @@ pub(crate) struct TrimArgs {
     #[arg(long = "altitude-km", allow_hyphen_values = true)]
     altitude_km: f64,
     /// Axes solved: full (6 unknowns, lateral too) or longitudinal (alpha, de, phi).
-    #[arg(long, value_enum, default_value_t = Axes::Full)]
-    axes: Axes,
+    #[arg(long, default_value = "full")]
+    axes: String,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
 }
 
-fn trim_opts(axes: Axes) -> TrimOptions {
-    TrimOptions {
-        axes: match axes {
-            Axes::Full => TrimAxes::Full,
-            Axes::Longitudinal => TrimAxes::Longitudinal,
-        },
+fn trim_opts(axes: &str) -> Result<TrimOptions> {
+    Ok(TrimOptions {
+        axes: request::trim_axes(axes)?,
         ..TrimOptions::default()
-    }
+    })
 }
 
 /// The JSON object of a serializable report (the library's struct, serialized by serde).
@@ -141,7 +132,7 @@ pub(crate) fn run_trim(a: TrimArgs) -> Result<()> {
         &model,
         a.speed_m_s,
         a.altitude_km * 1000.0,
-        &trim_opts(a.axes),
+        &trim_opts(&a.axes)?,
     )
     .map_err(dyn_err)?;
     crate::util::warn(&t.outside_validity);

@@ -70,6 +70,19 @@ pub enum TrimAxes {
     Full,
 }
 
+impl TrimAxes {
+    /// The words of the front ends.
+    pub const WORDS: [&'static str; 2] = ["full", "longitudinal"];
+
+    /// The word of the front ends: `full` or `longitudinal`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            TrimAxes::Longitudinal => "longitudinal",
+            TrimAxes::Full => "full",
+        }
+    }
+}
+
 /// Limits of Eqs. 44–47 (SI/radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrimLimits {

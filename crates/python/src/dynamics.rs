@@ -179,6 +179,9 @@ fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
 ///     Override of the product of inertia Ixz [kg m²] (default: the model's vehicle data).
 /// allow_nonphysical_inertia : bool, default False
 ///     Accept an inertia tensor that violates the triangle inequalities.
+/// axes : {"full", "longitudinal"}, default "full"
+///     The equations solved: all six (α, β, δT, δe, δa, δr), or the longitudinal three
+///     (α, δT, δe), as ``ahv trim --axes``.
 ///
 /// Returns
 /// -------
@@ -204,7 +207,7 @@ fn atmosphere(py: Python<'_>, altitude_km: f64) -> PyResult<Py<PyAny>> {
 /// ``ahv.trim(ahv.Model.paper(), speed_m_s=1788.2, altitude_km=24.4)["status"]`` is
 /// ``"trimmed"`` (the paper's cruise point).
 #[pyfunction]
-#[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false))]
+#[pyo3(signature = (model, *, speed_m_s, altitude_km, ixz_kg_m2=None, allow_nonphysical_inertia=false, axes="full"))]
 fn trim(
     py: Python<'_>,
     model: &Bound<'_, PyAny>,
@@ -212,9 +215,16 @@ fn trim(
     altitude_km: f64,
     ixz_kg_m2: Option<f64>,
     allow_nonphysical_inertia: bool,
+    axes: &str,
 ) -> PyResult<Py<PyAny>> {
+    let opts = TrimOptions {
+        axes: request::trim_axes(axes).map_err(input)?,
+        ..TrimOptions::default()
+    };
     let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
-    let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
+    let t = py
+        .detach(|| trim_point(&veh, &m, speed_m_s, altitude_km * 1000.0, &opts))
+        .map_err(dynamics_error)?;
     to_py(py, &t.report())
 }
 

@@ -4,7 +4,7 @@
 use crate::convert::report_to_py;
 use crate::errors::scramjet_error;
 use crate::source::vehicle_of;
-use ahv::scramjet::{Engine, EngineInputs, SweepAxes};
+use ahv::scramjet::{Engine, EngineInputs};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -165,46 +165,44 @@ fn engine_sweep<'py>(
     phi: Vec<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let engine = engine_of(vehicle, "vehicle")?;
-    let axes = SweepAxes::from_interface(&mach, &alpha_deg, &beta_deg, &altitude_km, &phi);
-    let rows = py
-        .detach(|| ahv::scramjet::sweep(&engine, &axes))
-        .map_err(scramjet_error)?;
-    let d = PyDict::new(py);
-    let n = rows.len();
-    // Inputs as given (degrees, km) from the row index; phi is innermost (rows exist only when
-    // every axis is non-empty).
-    let (nb, nh, np) = (beta_deg.len(), altitude_km.len(), phi.len());
-    let at = |axis: &[f64], stride: usize| -> Vec<f64> {
-        (0..n).map(|k| axis[(k / stride) % axis.len()]).collect()
+    let grid = ahv::pipeline::EngineGrid {
+        mach,
+        alpha_deg,
+        beta_deg,
+        altitude_km,
+        phi,
     };
-    d.set_item(
-        "mach",
-        at(&mach, alpha_deg.len() * nb * nh * np).into_pyarray(py),
-    )?;
-    d.set_item("alpha_deg", at(&alpha_deg, nb * nh * np).into_pyarray(py))?;
-    d.set_item("beta_deg", at(&beta_deg, nh * np).into_pyarray(py))?;
-    d.set_item("altitude_km", at(&altitude_km, np).into_pyarray(py))?;
-    d.set_item("phi", at(&phi, 1).into_pyarray(py))?;
-    type Field = fn(&ahv::scramjet::SweepRow) -> Option<f64>;
-    let col = |name: &str, f: Field| d.set_item(name, masked(py, rows.iter().map(f))?);
-    col("c_thrust_c", |r| r.c_thrust_c)?;
-    col("c_thrust_n", |r| r.c_thrust_n)?;
-    col("c_lift_e", |r| r.c_lift_e)?;
-    col("c_drag_e", |r| r.c_drag_e)?;
-    col("c_pitch_e", |r| r.c_pitch_e)?;
-    col("fuel_flow_kg_s", |r| r.fuel_flow_kg_s)?;
-    let status: Vec<&str> = rows.iter().map(|r| r.status.as_str()).collect();
-    d.set_item("status", status)?;
-    col("thrust_uninstalled_n", |r| r.thrust_uninstalled_n)?;
-    col("thrust_afterbody_n", |r| r.thrust_afterbody_n)?;
-    col("thrust_n", |r| r.thrust_n)?;
-    col("isp_s", |r| r.isp_s)?;
-    col("air_mass_flow_kg_s", |r| r.air_mass_flow_kg_s)?;
-    let q: Vec<f64> = rows.iter().map(|r| r.dynamic_pressure_pa).collect();
-    d.set_item("dynamic_pressure_pa", q.into_pyarray(py))?;
-    col("phi_choke", |r| r.phi_choke)?;
-    let mode: Vec<Option<&str>> = rows.iter().map(|r| r.mode.map(|m| m.as_str())).collect();
-    d.set_item("mode", mode)?;
+    let db = py
+        .detach(|| ahv::pipeline::engine_database(&engine, &grid, &|_| {}))
+        .map_err(crate::errors::pipeline_error)?;
+    // The columns of `ahv engine sweep`'s CSV, in its order, from the library's one list.
+    let d = PyDict::new(py);
+    let n = db.rows();
+    for name in ahv::pipeline::EngineDatabase::CSV_HEADER.split(',') {
+        if let Some(k) = ahv::pipeline::ENGINE_AXES.iter().position(|a| *a == name) {
+            let v: Vec<f64> = (0..n).map(|i| db.axis_value(k, i)).collect();
+            d.set_item(name, v.into_pyarray(py))?;
+        } else if name == "status" {
+            let status: Vec<&str> = db.status.iter().map(|s| s.as_str()).collect();
+            d.set_item(name, status)?;
+        } else if name == "mode" {
+            let mode: Vec<Option<&str>> = db.mode.iter().map(|m| m.map(|m| m.as_str())).collect();
+            d.set_item(name, mode)?;
+        } else {
+            let c = db
+                .column(name)
+                .ok_or_else(|| crate::errors::AhvError::new_err(format!("no column {name}")))?;
+            let plain: Option<Vec<f64>> = ahv::pipeline::EngineDatabase::ALWAYS_DEFINED
+                .contains(&name)
+                .then(|| c.iter().copied().collect())
+                .flatten();
+            if let Some(v) = plain {
+                d.set_item(name, v.into_pyarray(py))?;
+            } else {
+                d.set_item(name, masked(py, c.iter().copied())?)?;
+            }
+        }
+    }
     Ok(d)
 }
 

@@ -734,7 +734,7 @@ fn omp<'py>(
 ///     The target column (a masked cell is an ``InputError``).
 /// weights : array-like of float, optional
 ///     Row weights (default: 1 for every row).
-/// folds : int, default 0
+/// folds : int, default 5
 ///     Folds of the cross-validation (0: none).
 /// rcond : float, optional
 ///     Relative cutoff of the singular values for the rank.
@@ -757,7 +757,7 @@ fn omp<'py>(
 /// RuntimeWarning
 ///     For each warning of the fit (rank deficiency, ...).
 #[pyfunction]
-#[pyo3(signature = (design, target, *, weights=None, folds=0, rcond=None))]
+#[pyo3(signature = (design, target, *, weights=None, folds=DEFAULT_FOLDS, rcond=None), text_signature = "(design, target, *, weights=None, folds=5, rcond=None)")]
 fn lstsq<'py>(
     py: Python<'py>,
     design: PyReadonlyArray2<'py, f64>,
@@ -825,7 +825,7 @@ fn design_matrix<'py>(
 ///     Comma-separated terms over the column names.
 /// weights : array-like of float, optional
 ///     Row weights (default: 1 for every row).
-/// folds : int, default 0
+/// folds : int, default 5
 ///     Folds of the cross-validation (0: none).
 ///
 /// Returns
@@ -843,7 +843,7 @@ fn design_matrix<'py>(
 /// RuntimeWarning
 ///     For each warning of the fit.
 #[pyfunction]
-#[pyo3(signature = (data, target, terms, *, weights=None, folds=0))]
+#[pyo3(signature = (data, target, terms, *, weights=None, folds=DEFAULT_FOLDS), text_signature = "(data, target, terms, *, weights=None, folds=5)")]
 fn fit_terms<'py>(
     py: Python<'py>,
     data: &Bound<'py, PyDict>,

@@ -103,6 +103,8 @@ def dyn_cases(model, out):
         ([*simulate, "--monte-carlo", "0"], lambda: ahv.simulate(model, **sim, monte_carlo=0), "runs"),
         ([*simulate, "--monte-carlo", "2", "--sigma-lift", "-0.1"],
          lambda: ahv.simulate(model, **sim, monte_carlo=2, sigma_lift=-0.1), "sigma"),
+        (["trim", "--model", model, "--speed-m-s", "1788.2", "--altitude-km", "24.4", "--axes", "lateral"],
+         lambda: ahv.trim(model, speed_m_s=1788.2, altitude_km=24.4, axes="lateral"), 'axes = "lateral"'),
         (["trim", "--model", model, "--speed-m-s", "1788.2", "--altitude-km", "90"],
          lambda: ahv.trim(model, speed_m_s=1788.2, altitude_km=90.0), "altitude"),
     ]
@@ -114,6 +116,18 @@ def test_dynamics_options_same_message(model_path, tmp_path):
         assert a == b, (args, a, b)
         assert needle in a, (args, a)
     assert not list(tmp_path.iterdir()), "a refused option writes no file"
+
+
+def test_trim_axes_same_result(model_path):
+    """`axes` means the same from both front ends (the longitudinal trim of the paper's point)."""
+    import json
+
+    for axes in ["full", "longitudinal"]:
+        cli = json.loads(run_ahv("trim", "--model", model_path, "--speed-m-s", "1788.2",
+                                 "--altitude-km", "24.4", "--axes", axes, "--json").stdout)
+        py = ahv._ahv.trim(model_path, speed_m_s=1788.2, altitude_km=24.4, axes=axes)
+        assert cli["status"] == py["status"] == "trimmed"
+        assert cli["alpha_deg"] == py["alpha_deg"] and cli["de_deg"] == py["de_deg"]
 
 
 def test_threads_and_config_same_message(tmp_path):

@@ -184,7 +184,7 @@ def lstsq(
     target: Any,
     *,
     weights: Any | None = None,
-    folds: int = 0,
+    folds: int = 5,
     rcond: float | None = None,
 ) -> dict[str, Any]: ...
 def design_matrix(data: Mapping[str, Any], terms: str) -> npt.NDArray[np.float64]: ...
@@ -194,7 +194,7 @@ def fit_terms(
     terms: str,
     *,
     weights: Any | None = None,
-    folds: int = 0,
+    folds: int = 5,
 ) -> dict[str, Any]: ...
 def constrained_lstsq(
     design: npt.NDArray[np.float64],
@@ -220,6 +220,7 @@ def trim(
     altitude_km: float,
     ixz_kg_m2: float | None = None,
     allow_nonphysical_inertia: bool = False,
+    axes: str = "full",
 ) -> dict[str, Any]: ...
 def corridor(
     model: Model | str | PathLike[str],
