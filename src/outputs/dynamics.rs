@@ -127,15 +127,24 @@ pub fn corridor_svg<M: crate::dynamics::ForceModel + ?Sized>(
 }
 
 /// One logged sample kept for the time-history figure.
-struct HistoryRow {
-    t_s: f64,
-    altitude_m: f64,
-    v_m_s: f64,
-    alpha_deg: f64,
-    q_deg_s: f64,
-    de_deg: f64,
-    phi: f64,
-    command: Option<Command>,
+#[derive(Clone, Debug, PartialEq)]
+pub struct HistoryRow {
+    /// Time \[s\].
+    pub t_s: f64,
+    /// Altitude \[m\].
+    pub altitude_m: f64,
+    /// Speed \[m/s\].
+    pub v_m_s: f64,
+    /// Angle of attack \[deg\].
+    pub alpha_deg: f64,
+    /// Pitch rate \[deg/s\].
+    pub q_deg_s: f64,
+    /// Mean elevon deflection \[deg\].
+    pub de_deg: f64,
+    /// Throttle δT.
+    pub phi: f64,
+    /// The commanded step's command at this time (with a step).
+    pub command: Option<Command>,
 }
 
 fn history_svg(rows: &[HistoryRow], title: &str) -> Result<String> {
@@ -211,24 +220,45 @@ fn history_svg(rows: &[HistoryRow], title: &str) -> Result<String> {
     panels_svg(title, &panels, 2, 520, 300)
 }
 
-/// Simulates `flight` from the trim `t` with `control` and writes the MCAP log to `out` (and
-/// the time histories to `plot`); `model_label` and the trim report's scalars go into the log's
-/// metadata. `progress` gets one bar of thousandths of the simulated duration.
+/// Who flies a logged simulation.
+pub enum Pilot<'a> {
+    /// The library's controllers (`ahv simulate --controller`, a commanded step).
+    Builtin(Control),
+    /// A controller of the caller's (the wheel's Python callable); logged as `external`.
+    External(&'a mut dyn crate::dynamics::simulate::Controller),
+}
+
+/// A simulation with its MCAP log in memory.
+pub struct LoggedRun {
+    /// The run's summary (with the tracking report when a step was commanded).
+    pub summary: SimulationSummary,
+    /// The MCAP log (`/ahv/state`, `/tf`, `/location`, and `/ahv/command` with a step).
+    pub mcap: Vec<u8>,
+    /// The plotted time histories (empty unless asked for).
+    pub history: Vec<HistoryRow>,
+    /// The command at each logged sample (empty without a commanded step).
+    pub commands: Vec<Command>,
+}
+
+/// Simulates `flight` from the trim `t` flown by `pilot`, logging every sample to an MCAP log
+/// in memory; `model_label` and the trim report's scalars go into the log's metadata, with the
+/// controller's word. `on_sample` sees every logged sample; with `keep_history` the run keeps
+/// the plotted histories. `progress` gets one bar of thousandths of the simulated duration.
+/// The one driver under `ahv simulate`, `reproduce` and `ahv.simulate`.
 ///
 /// # Errors
-/// A commanded point without a trim (bad input), a failed simulation, a file that cannot be
-/// written.
+/// A commanded point without a trim (bad input), a failed simulation or log.
 #[allow(clippy::too_many_arguments)]
-pub fn simulate_to_files(
+pub fn simulate_logged(
     flight: &FlightModel,
     t: &TrimResult,
-    control: Control,
+    pilot: Pilot<'_>,
     opts: &SimOptions,
     model_label: &str,
-    out: &std::path::Path,
-    plot: Option<&std::path::Path>,
+    keep_history: bool,
     progress: &dyn Progress,
-) -> Result<SimulationSummary> {
+    on_sample: &mut dyn FnMut(&crate::dynamics::simulate::Sample),
+) -> Result<LoggedRun> {
     let x0 = t.state.unwrap_or_default();
     let mut meta = std::collections::BTreeMap::new();
     let tj = to_json(&t.report())?;
@@ -240,11 +270,17 @@ pub fn simulate_to_files(
         }
     }
     meta.insert("model".into(), model_label.to_string());
-    meta.insert("controller".into(), control.as_str().into());
+    let word = match &pilot {
+        Pilot::Builtin(c) => c.as_str(),
+        Pilot::External(_) => "external",
+    };
+    meta.insert("controller".into(), word.into());
     // A commanded step: the tracking controller (the trim at the commanded point, an input
     // error when it has none) and its command, logged on /ahv/command beside every sample.
-    let tracking = match control {
-        Control::Track(cmd) => Some(flight.tracking(t, cmd).map_err(pipeline_error)?),
+    let tracking = match pilot {
+        Pilot::Builtin(Control::Track(cmd)) => {
+            Some(flight.tracking(t, cmd).map_err(pipeline_error)?)
+        }
         _ => None,
     };
     if let Some(c) = &tracking {
@@ -257,20 +293,22 @@ pub fn simulate_to_files(
     if tracking.is_some() {
         log.add_command_channel().map_err(dyn_err)?;
     }
-    let commands = tracking.clone();
+    let commands_of = tracking.clone();
     let mut history: Vec<HistoryRow> = Vec::new();
-    let keep = plot.is_some();
+    let mut commands: Vec<Command> = Vec::new();
     // Progress in thousandths of the simulated duration, at each logged sample.
     let pb = progress.bar(1000, "simulate");
     let mut sink = |s: &crate::dynamics::simulate::Sample| {
         if opts.duration_s > 0.0 {
             pb.set_position((1000.0 * (s.t_s / opts.duration_s).clamp(0.0, 1.0)) as u64);
         }
-        let cmd = commands.as_ref().map(|c| c.command(s.t_s));
+        on_sample(s);
+        let cmd = commands_of.as_ref().map(|c| c.command(s.t_s));
         if let Some(c) = &cmd {
             log.write_command(c)?;
+            commands.push(*c);
         }
-        if keep {
+        if keep_history {
             history.push(HistoryRow {
                 t_s: s.t_s,
                 altitude_m: s.eval.altitude_m,
@@ -284,9 +322,10 @@ pub fn simulate_to_files(
         }
         log.write(s)
     };
-    let res = match &tracking {
-        Some(c) => flight.simulate_with(&x0, &mut c.clone(), opts, &mut sink),
-        None => flight.simulate_from(t, control, opts, &mut sink),
+    let res = match (&tracking, pilot) {
+        (Some(c), _) => flight.simulate_with(&x0, &mut c.clone(), opts, &mut sink),
+        (None, Pilot::External(c)) => flight.simulate_with(&x0, c, opts, &mut sink),
+        (None, Pilot::Builtin(control)) => flight.simulate_from(t, control, opts, &mut sink),
     }
     .map_err(pipeline_error)?;
     pb.finish();
@@ -296,19 +335,53 @@ pub fn simulate_to_files(
             .with_tracking(c.report(&flight.vehicle, &res)),
         None => res.summary(t),
     };
+    let mcap = log.finish().map_err(dyn_err)?.into_inner();
+    Ok(LoggedRun {
+        summary,
+        mcap,
+        history,
+        commands,
+    })
+}
+
+/// Simulates `flight` from the trim `t` with `control` ([`simulate_logged`]) and writes the
+/// MCAP log to `out` (and the time histories to `plot`).
+///
+/// # Errors
+/// As [`simulate_logged`], and a file that cannot be written.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_to_files(
+    flight: &FlightModel,
+    t: &TrimResult,
+    control: Control,
+    opts: &SimOptions,
+    model_label: &str,
+    out: &std::path::Path,
+    plot: Option<&std::path::Path>,
+    progress: &dyn Progress,
+) -> Result<SimulationSummary> {
+    let run = simulate_logged(
+        flight,
+        t,
+        Pilot::Builtin(control),
+        opts,
+        model_label,
+        plot.is_some(),
+        progress,
+        &mut |_| {},
+    )?;
     if let Some(path) = plot {
         let title = format!(
             "ahv simulate: V0 {} m/s, H0 {} km, {} s ({})",
             t.speed_m_s,
             t.altitude_m / 1000.0,
             opts.duration_s,
-            res.status.as_str()
+            run.summary.status.as_str()
         );
-        super::write_file(path, history_svg(&history, &title)?.as_bytes())?;
+        super::write_file(path, history_svg(&run.history, &title)?.as_bytes())?;
     }
-    let bytes = log.finish().map_err(dyn_err)?.into_inner();
-    super::write_file(out, &bytes)?;
-    Ok(summary)
+    super::write_file(out, &run.mcap)?;
+    Ok(run.summary)
 }
 
 /// The dispersion plot of a Monte Carlo: altitude and speed of every run against time, and the

@@ -13,14 +13,13 @@ use ahv::dynamics::corridor::{
 };
 use ahv::dynamics::eom::{Controls, State, Vehicle6Dof};
 use ahv::dynamics::linearize::linearize as lin;
-use ahv::dynamics::lqr::{LqrController, LqrWeights};
-use ahv::dynamics::mcap_log::{McapLog, STATE_KEYS, kinematic_values, state_values};
-use ahv::dynamics::scenario::{Command, TrackingController};
-use ahv::dynamics::simulate::{InputShape, OpenLoop, Sample, simulate as sim};
+use ahv::dynamics::mcap_log::{STATE_KEYS, kinematic_values, state_values};
+use ahv::dynamics::simulate::{InputShape, Sample};
 use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
 use ahv::fit::AnyModel;
 use ahv::montecarlo::Dispersion;
-use ahv::pipeline::Control;
+use ahv::outputs::dynamics::{Pilot, simulate_logged};
+use ahv::progress::NoProgress;
 use ahv::request::dynamics::{
     self as request, ControllerKind, CorridorLimits, DEFAULT_DT_S, DEFAULT_HEATING_MAX_W_M2,
     DEFAULT_Q_MAX_PA, DEFAULT_RAMP_S, DEFAULT_RATE_HZ, DEFAULT_SEED, DEFAULT_STEP_TIME_S,
@@ -637,63 +636,44 @@ fn simulate(
     }
     req.validate().map_err(input)?;
     let control = req.control().map_err(input)?;
-    let open_loop = control == Some(Control::None);
     let (m, veh) = load(model, None, false)?;
     let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
-    let (Some(x0), Some(u0)) = (t.state, t.controls) else {
+    let (Some(_), Some(u0)) = (t.state, t.controls) else {
         return Err(AhvError::new_err(format!(
             "no equilibrium to start from: trim status {}",
             t.status.as_str()
         )));
     };
-    let tracking = match control {
-        Some(Control::Track(cmd)) => Some(
-            py.detach(|| TrackingController::design(&veh, &m, &t, cmd, &LqrWeights::default()))
-                .map_err(dynamics_error)?,
-        ),
-        _ => None,
+    let flight = ahv::pipeline::FlightModel {
+        model: m,
+        vehicle: veh,
+        engine: None,
     };
-    let commands = tracking.clone();
-    let mut command_rows: Vec<Command> = Vec::new();
     let opts = req.sim_options();
     let py_err: Mutex<Option<PyErr>> = Mutex::new(None);
     let mut rows: Vec<[f64; 30]> = Vec::new();
-    let mut log = McapLog::new(std::io::Cursor::new(Vec::new()), &x0, &Default::default())
-        .map_err(dynamics_error)?;
-    if commands.is_some() {
-        log.add_command_channel().map_err(dynamics_error)?;
-    }
-    let res = py
-        .detach(|| -> ahv::dynamics::Result<_> {
-            let mut sink = |s: &Sample| -> ahv::dynamics::Result<()> {
-                rows.push(state_values(s));
-                let c = commands.as_ref().map(|c| c.command(s.t_s));
-                if let Some(c) = c {
-                    command_rows.push(c);
-                }
-                if mcap_path.is_some() {
-                    if let Some(c) = &c {
-                        log.write_command(c)?;
-                    }
-                    log.write(s)?;
-                }
-                Ok(())
-            };
-            if let Some(c) = &tracking {
-                return sim(&veh, &m, &x0, &mut c.clone(), &opts, &mut sink);
-            }
-            match &controller {
-                None if open_loop => sim(&veh, &m, &x0, &mut OpenLoop(u0), &opts, &mut sink),
-                None => {
-                    let l = lin(&veh, &m, &x0, &u0)?;
-                    let mut c = LqrController::design(&l, &x0, &u0, &LqrWeights::default())?;
-                    sim(&veh, &m, &x0, &mut c, &opts, &mut sink)
-                }
-                Some(cb) => {
+    let label = "ahv.simulate";
+    let run = py
+        .detach(|| {
+            let mut on_sample = |s: &Sample| rows.push(state_values(s));
+            let (veh, m) = (&flight.vehicle, &flight.model);
+            match (&controller, control) {
+                (None, Some(c)) => simulate_logged(
+                    &flight,
+                    &t,
+                    Pilot::Builtin(c),
+                    &opts,
+                    label,
+                    false,
+                    &NoProgress,
+                    &mut on_sample,
+                ),
+                (cb, _) => {
                     let mut f = |ts: f64, x: &State| -> Controls {
+                        let Some(cb) = cb else { return u0 };
                         Python::attach(|py| {
                             let call = || -> PyResult<Controls> {
-                                let out = cb.call1(py, (ts, state_dict(py, ts, x, &veh, &m, &u0)?))?;
+                                let out = cb.call1(py, (ts, state_dict(py, ts, x, veh, m, &u0)?))?;
                                 let d = out
                                     .bind(py)
                                     .cast::<PyDict>()
@@ -744,23 +724,29 @@ fn simulate(
                             }
                         })
                     };
-                    sim(&veh, &m, &x0, &mut f, &opts, &mut sink)
+                    simulate_logged(
+                        &flight,
+                        &t,
+                        Pilot::External(&mut f),
+                        &opts,
+                        label,
+                        false,
+                        &NoProgress,
+                        &mut on_sample,
+                    )
                 }
             }
         })
-        .map_err(dynamics_error)?;
+        .map_err(crate::errors::anyhow_error)?;
     if let Some(e) = py_err.lock().ok().and_then(|mut g| g.take()) {
         return Err(e);
     }
     if let Some(p) = &mcap_path {
-        let bytes = log.finish().map_err(dynamics_error)?.into_inner();
-        ahv::io::atomic_write(p, &bytes)
+        ahv::io::atomic_write(p, &run.mcap)
             .map_err(|e| AhvError::new_err(format!("writing {}: {e}", p.display())))?;
     }
-    let summary = match &tracking {
-        Some(c) => res.summary(&t).with_tracking(c.report(&veh, &res)),
-        None => res.summary(&t),
-    };
+    let summary = run.summary;
+    let command_rows = run.commands;
     let out = report_to_py(py, &summary)?;
     // One dict per sample, keys in `STATE_KEYS` order (the MCAP `/ahv/state` fields).
     let samples = PyList::empty(py);
@@ -773,11 +759,6 @@ fn simulate(
     }
     out.set_item("history", samples)?;
     if let Some(mc_opts) = req.monte_carlo_options().map_err(input)? {
-        let flight = ahv::pipeline::FlightModel {
-            model: m.clone(),
-            vehicle: veh,
-            engine: None,
-        };
         let (report, _) = py
             .detach(|| ahv::montecarlo::monte_carlo(&flight, &t, &mc_opts, false))
             .map_err(crate::errors::pipeline_error)?;

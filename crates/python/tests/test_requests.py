@@ -199,3 +199,38 @@ def test_defaults_are_one_list():
                 assert same(v, d[field]), (args, field, v, d[field])
                 shown += 1
     assert shown >= 15, shown
+
+
+@pytest.mark.parametrize("extra,kw", [
+    ([], {}),
+    (["--controller", "none"], {"controller": "none"}),
+    (["--altitude-step-m", "100"], {"altitude_step_m": 100.0}),
+])
+def test_one_simulation_driver(model_path, tmp_path, extra, kw):
+    """`ahv simulate` and `ahv.simulate` run one driver (`ahv::outputs::dynamics::simulate_logged`):
+    the same MCAP messages and metadata (but the model's label) and the same summary."""
+    import json
+
+    reader_mod = pytest.importorskip("mcap.reader")
+    a, b = tmp_path / "cli.mcap", tmp_path / "py.mcap"
+    args = ["--model", model_path, "--speed-m-s", "1788.2", "--altitude-km", "24.4", "--duration-s", "3"]
+    cli = json.loads(run_ahv("simulate", *args, *extra, "--out", str(a), "--json").stdout)
+    py = ahv._ahv.simulate(model_path, speed_m_s=1788.2, altitude_km=24.4, duration_s=3.0, mcap_path=b, **kw)
+    assert cli["status"] == py["status"] and cli["samples"] == py["samples"]
+    assert cli["max_altitude_deviation_m"] == py["max_altitude_deviation_m"]
+
+    def read(p):
+        with open(p, "rb") as f:
+            r = reader_mod.make_reader(f)
+            meta = {m.name: dict(m.metadata) for m in r.iter_metadata()}
+        with open(p, "rb") as f:
+            r = reader_mod.make_reader(f)
+            msgs = [(c.topic, m.log_time, m.data) for _, c, m in r.iter_messages()]
+        return meta, msgs
+
+    (ma, xa), (mb, xb) = read(a), read(b)
+    assert xa == xb and len(xa) > 100
+    for meta in (ma, mb):
+        for m in meta.values():
+            m.pop("model", None)
+    assert ma == mb
