@@ -232,6 +232,8 @@ pub enum Pilot<'a> {
 pub struct LoggedRun {
     /// The run's summary (with the tracking report when a step was commanded).
     pub summary: SimulationSummary,
+    /// How the run itself ended (the summary's status is the tracking verdict with a step).
+    pub run_status: crate::dynamics::simulate::SimStatus,
     /// The MCAP log (`/ahv/state`, `/tf`, `/location`, and `/ahv/command` with a step).
     pub mcap: Vec<u8>,
     /// The plotted time histories (empty unless asked for).
@@ -338,6 +340,7 @@ pub fn simulate_logged(
     let mcap = log.finish().map_err(dyn_err)?.into_inner();
     Ok(LoggedRun {
         summary,
+        run_status: res.status,
         mcap,
         history,
         commands,
@@ -376,7 +379,7 @@ pub fn simulate_to_files(
             t.speed_m_s,
             t.altitude_m / 1000.0,
             opts.duration_s,
-            run.summary.status.as_str()
+            run.run_status.as_str()
         );
         super::write_file(path, history_svg(&run.history, &title)?.as_bytes())?;
     }
