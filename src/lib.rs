@@ -23,6 +23,8 @@
 //! [`reproduce`] is `ahv reproduce` (the whole paper into a folder and `report.md`) as a call;
 //! [`outputs`] writes the files the subcommands and [`reproduce`] share (figures drawn by
 //! [`plot`]), [`progress`] is the progress hook of long work and [`error`] marks bad input.
+//! [`request`] is the input side of the front ends: the options both the CLI and the wheel
+//! take, validated and defaulted once (the same bad value gets the same message from both).
 
 pub mod config;
 pub mod error;
