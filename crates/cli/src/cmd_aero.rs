@@ -4,17 +4,12 @@
 use crate::util::{
     atomic_write, input_error, parse_range, print_json, print_text, progress_bar, thread_pool,
 };
-use ahv::aero::RefGeometry;
-use ahv::aero::config::{AeroConfig, MethodLaws, SideMethods};
-use ahv::aero::methods::Method;
-use ahv::aero::sweep::{MeshSource, PointInputs, SweepAxes};
-use ahv::aero::vehicle::{StlSource, VehicleSource};
+use ahv::aero::sweep::{PointInputs, SweepAxes};
 use ahv::aero::viscous::ViscousConfig;
-use ahv::outputs::aero::{aero_figures, sidecar_json, sidecar_path, vehicle_description};
-use ahv::request::aero as request;
+use ahv::outputs::aero::{aero_figures, sidecar_json, sidecar_path};
+use ahv::request::aero::{self as request, LoadedSource, MeshRequest, SourceRequest, load_source};
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -369,7 +364,11 @@ pub(crate) fn run(cmd: AeroCommand) -> Result<()> {
 
 /// The viscous settings of the flags at `altitude_km`; the nose radius is the flag's, else the
 /// vehicle's (none for a mesh).
-fn viscous_config(v: &ViscousArgs, altitude_km: f64, loaded: &Loaded) -> Result<ViscousConfig> {
+fn viscous_config(
+    v: &ViscousArgs,
+    altitude_km: f64,
+    loaded: &LoadedSource,
+) -> Result<ViscousConfig> {
     let req = request::ViscousRequest {
         boundary_layer: v.boundary_layer.clone(),
         wall_temperature_k: v.wall_temperature_k,
@@ -385,163 +384,24 @@ fn require_altitude(v: &ViscousArgs, altitude_km: Option<f64>) -> Result<Option<
     Ok(request::viscous_altitude(v.viscous, altitude_km)?)
 }
 
-/// A loaded geometry source with its pressure laws and a description for the sidecar.
-struct Loaded {
-    source: Box<dyn MeshSource>,
-    laws: MethodLaws,
-    description: serde_json::Value,
-    /// The vehicle's stagnation radius (none for a mesh).
-    nose_radius_m: Option<f64>,
-}
-
-fn parse_method(flag: &str, text: &str) -> Result<Method> {
-    text.parse::<Method>()
-        .map_err(|e| input_error(format!("--{flag}: {e}")))
-}
-
-/// The parts of `--mesh`: `(name, path)`, a bare `FILE` named [`StlSource::COMPONENT`] (then
-/// the only part).
-fn mesh_parts(given: &[String]) -> Result<Vec<(String, PathBuf)>> {
-    let parts: Vec<(String, PathBuf)> = given
-        .iter()
-        .map(|g| match g.split_once('=') {
-            Some((name, file)) => (name.trim().to_string(), PathBuf::from(file)),
-            None => (StlSource::COMPONENT.to_string(), PathBuf::from(g)),
-        })
-        .collect();
-    if parts.len() > 1 && given.iter().any(|g| !g.contains('=')) {
-        return Err(input_error(format!(
-            "--mesh {given:?}: with several meshes each must be NAME=FILE.stl"
-        )));
-    }
-    Ok(parts)
-}
-
-/// The methods of each part from `--windward` / `--leeward`: `METHOD` for every part,
-/// `NAME=METHOD` for one (naming a part that exists).
-fn part_methods(args: &SourceArgs, names: &[String]) -> Result<BTreeMap<String, SideMethods>> {
-    let pick = |flag: &str, given: &[String], default: &str| -> Result<BTreeMap<String, Method>> {
-        let mut all = parse_method(flag, default)?;
-        let mut named = BTreeMap::new();
-        for g in given {
-            match g.split_once('=') {
-                None => all = parse_method(flag, g)?,
-                Some((name, m)) => {
-                    let name = name.trim();
-                    if !names.iter().any(|n| n == name) {
-                        return Err(input_error(format!(
-                            "--{flag} {g}: no mesh part named {name:?} (parts: {})",
-                            names.join(", ")
-                        )));
-                    }
-                    named.insert(name.to_string(), parse_method(flag, m)?);
-                }
-            }
-        }
-        Ok(names
-            .iter()
-            .map(|n| (n.clone(), named.get(n).copied().unwrap_or(all)))
-            .collect())
+/// The geometry source of the flags: the vehicle of --config, or the --mesh parts (whose
+/// open-surface warnings go to stderr here, and into the report's `warnings`).
+fn load(args: &SourceArgs) -> Result<LoadedSource> {
+    let req = SourceRequest {
+        config: args.config.clone(),
+        mesh: (!args.mesh.is_empty()).then(|| MeshRequest {
+            parts: args.mesh.clone(),
+            sref: args.sref,
+            cref: args.cref,
+            bref: args.bref,
+            moment_ref: args.moment_ref.clone(),
+            windward: args.windward.clone(),
+            leeward: args.leeward.clone(),
+        }),
     };
-    let w = pick("windward", &args.windward, "newtonian")?;
-    let l = pick("leeward", &args.leeward, "prandtl-meyer")?;
-    Ok(names
-        .iter()
-        .map(|n| {
-            (
-                n.clone(),
-                SideMethods {
-                    windward: w[n],
-                    leeward: l[n],
-                },
-            )
-        })
-        .collect())
-}
-
-fn load(args: &SourceArgs) -> Result<Loaded> {
-    if !args.mesh.is_empty() {
-        let parts = mesh_parts(&args.mesh)?;
-        let coords: Vec<f64> = args
-            .moment_ref
-            .split(',')
-            .map(|s| s.trim().parse::<f64>())
-            .collect::<std::result::Result<_, _>>()
-            .unwrap_or_default();
-        if coords.len() != 3 || !coords.iter().all(|v| v.is_finite()) {
-            return Err(input_error(format!(
-                "--moment-ref {:?}: expected three finite numbers X,Y,Z [m]",
-                args.moment_ref
-            )));
-        }
-        let reference = RefGeometry {
-            s_m2: request::positive("sref", args.sref)?,
-            c_m: request::positive("cref", args.cref)?,
-            b_m: request::positive("bref", args.bref)?,
-            moment_ref_m: ahv::aero::nalgebra::Vector3::new(coords[0], coords[1], coords[2]),
-        };
-        let names: Vec<String> = parts.iter().map(|(n, _)| n.clone()).collect();
-        let methods = part_methods(args, &names)?;
-        let mut readers = Vec::with_capacity(parts.len());
-        for (name, path) in &parts {
-            let file = std::fs::File::open(path)
-                .map_err(|e| input_error(format!("--mesh {name}={}: {e}", path.display())))?;
-            readers.push((name.clone(), std::io::BufReader::new(file)));
-        }
-        let source = StlSource::read_parts(readers, reference)
-            .map_err(|e| input_error(format!("--mesh: {e}")))?;
-        // An open or degenerate surface runs, and says so: on stderr and in the report.
-        crate::util::warn(source.warnings());
-        let mut config = AeroConfig::default();
-        config.components.extend(methods);
-        let laws = MethodLaws::new(&config, source.component_names())
-            .map_err(|e| input_error(e.to_string()))?;
-        let files: Vec<String> = parts.iter().map(|(_, p)| p.display().to_string()).collect();
-        let mut description = serde_json::json!({
-            "source": "mesh",
-            "mesh": if files.len() == 1 { serde_json::json!(files[0]) } else { serde_json::json!(files) },
-            "panel_count": source.panel_count(),
-            "reference": {
-                "s_m2": reference.s_m2, "c_m": reference.c_m, "b_m": reference.b_m,
-                "moment_ref_m": coords,
-            },
-            "aero": config,
-        });
-        if !source.warnings().is_empty() {
-            description["warnings"] = serde_json::json!(source.warnings());
-        }
-        if parts.len() > 1 || parts[0].0 != StlSource::COMPONENT {
-            description["parts"] = source
-                .parts()
-                .iter()
-                .zip(&files)
-                .map(|((name, n), file)| serde_json::json!({"name": name, "file": file, "panel_count": n}))
-                .collect();
-        }
-        return Ok(Loaded {
-            source: Box::new(source),
-            laws,
-            description,
-            nose_radius_m: None,
-        });
-    }
-    let (vehicle, aero) = match &args.config {
-        Some(path) => {
-            let cfg = ahv::request::read_valid_config(Some(path))?;
-            (cfg.vehicle, cfg.aero)
-        }
-        None => (ahv::geometry::Vehicle::default(), AeroConfig::default()),
-    };
-    let source = VehicleSource::new(&vehicle).map_err(|e| input_error(e.to_string()))?;
-    let laws = source.laws(&aero).map_err(|e| input_error(e.to_string()))?;
-    let aero = laws.config().clone();
-    let description = vehicle_description(args.config.as_deref(), &source, &aero);
-    Ok(Loaded {
-        nose_radius_m: Some(source.vehicle().nose_radius_m()),
-        source: Box::new(source),
-        laws,
-        description,
-    })
+    let loaded = load_source(&req)?;
+    crate::util::warn(&loaded.warnings);
+    Ok(loaded)
 }
 
 fn run_point(a: PointArgs) -> Result<()> {
