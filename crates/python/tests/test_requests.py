@@ -68,6 +68,18 @@ AERO_CASES = [
 ]
 
 
+AERO_CASES += [
+    (["aero", "point", "--mach", "0.5", "--alpha", "0"], lambda: ahv.aero_point(mach=0.5, alpha_deg=0.0),
+     "mach = 0.5"),
+    (["aero", "point", "--mach", "6", "--alpha", "95"], lambda: ahv.aero_point(mach=6.0, alpha_deg=95.0),
+     "alpha"),
+    (["engine", "point", "--mach", "6", "--alpha", "0", "--altitude-km", "30", "--phi", "-1"],
+     lambda: ahv.engine_point(mach=6.0, alpha_deg=0.0, altitude_km=30.0, phi=-1.0), "phi = -1"),
+    (["engine", "point", "--mach", "6", "--alpha", "0", "--altitude-km", "120", "--phi", "0.5"],
+     lambda: ahv.engine_point(mach=6.0, alpha_deg=0.0, altitude_km=120.0, phi=0.5), "altitude"),
+]
+
+
 @pytest.mark.parametrize("args,call,needle", AERO_CASES, ids=[c[2][:30] for c in AERO_CASES])
 def test_aero_options_same_message(args, call, needle):
     a, b = cli_message(args), wheel_message(call)
@@ -116,6 +128,35 @@ def test_dynamics_options_same_message(model_path, tmp_path):
         assert a == b, (args, a, b)
         assert needle in a, (args, a)
     assert not list(tmp_path.iterdir()), "a refused option writes no file"
+
+
+def test_fit_options_same_message(tmp_path):
+    """The search's options are checked by the library for both front ends."""
+    import csv
+
+    q = ahv.engine_sweep(mach=[5.0, 6.0], alpha_deg=[0.0, 2.0], beta_deg=[0.0], altitude_km=[28.0],
+                         phi=[0.2, 0.6])
+    a = ahv.aero_sweep(mach=[5.0, 6.0], alpha_deg=[0.0, 2.0])
+    paths = {}
+    for name, t in (("aero", a), ("engine", q)):
+        p = tmp_path / f"{name}.csv"
+        keys = list(t)
+        with open(p, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(keys)
+            for i in range(len(t[keys[0]])):
+                w.writerow(["" if hasattr(t[k], "mask") and t[k].mask is not False and bool(t[k].mask[i])
+                            else t[k][i] for k in keys])
+        paths[name] = str(p)
+    base = ["fit", "--aero", paths["aero"], "--engine", paths["engine"], "--out", str(tmp_path / "m.json"), "--search"]
+    for flags, kw, needle in [
+        (["--max-terms", "0"], dict(max_terms=0), "max_terms"),
+        (["--degree", "9"], dict(degree=9), "degree"),
+        (["--folds", "1"], dict(folds=1), "folds"),
+    ]:
+        c = cli_message([*base, *flags])
+        w = wheel_message(lambda: ahv.fit(a, q, search=True, **kw))
+        assert c == w and needle in c, (c, w)
 
 
 def test_trim_axes_same_result(model_path):
