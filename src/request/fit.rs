@@ -151,6 +151,22 @@ impl Fits {
     }
 }
 
+/// A CSV reader on `path` (cells trimmed) and its header.
+fn open_csv(path: &Path) -> Result<(csv::Reader<std::fs::File>, Vec<String>)> {
+    let bad = |e: &dyn std::fmt::Display| input_error(format!("{}: {e}", path.display()));
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| bad(&e))?;
+    let header = rdr
+        .headers()
+        .map_err(|e| bad(&e))?
+        .iter()
+        .map(str::to_string)
+        .collect();
+    Ok((rdr, header))
+}
+
 /// Reads a CSV into numeric columns and its row count. With `ok_only`, keeps rows whose
 /// `status` is `ok`. Columns with a non-numeric or empty cell on a kept row are left out
 /// (`status` always is).
@@ -159,16 +175,7 @@ impl Fits {
 /// A file that cannot be read or parsed (bad input, naming the file).
 pub fn read_table(path: &Path, ok_only: bool) -> Result<(Table, usize)> {
     let bad = |e: &dyn std::fmt::Display| input_error(format!("{}: {e}", path.display()));
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| bad(&e))?;
-    let header: Vec<String> = rdr
-        .headers()
-        .map_err(|e| bad(&e))?
-        .iter()
-        .map(str::to_string)
-        .collect();
+    let (mut rdr, header) = open_csv(path)?;
     let status_col = header.iter().position(|h| h == "status");
     if ok_only && status_col.is_none() {
         return Err(bad(
@@ -212,16 +219,7 @@ pub fn read_table(path: &Path, ok_only: bool) -> Result<(Table, usize)> {
 /// that are not a full grid (bad input, naming the file).
 pub fn read_grid(path: &Path, axes: &[&str], columns: &[&str], status: bool) -> Result<Grid> {
     let bad = |e: &dyn std::fmt::Display| input_error(format!("{}: {e}", path.display()));
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| bad(&e))?;
-    let header: Vec<String> = rdr
-        .headers()
-        .map_err(|e| bad(&e))?
-        .iter()
-        .map(str::to_string)
-        .collect();
+    let (mut rdr, header) = open_csv(path)?;
     let find = |name: &str| {
         header.iter().position(|h| h == name).ok_or_else(|| {
             bad(&format!(
