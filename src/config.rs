@@ -293,6 +293,50 @@ pub fn preset_toml(name: &str) -> Option<String> {
     Some(text)
 }
 
+/// One built-in preset as `ahv config presets` lists it.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PresetInfo {
+    /// The name `--preset` and `study.base` take (`paper`, `winged-cone`).
+    pub name: String,
+    /// One line: what vehicle it is and where its numbers come from.
+    pub description: String,
+    /// Whether its validated configuration carries a scramjet (the engine database, the twelve
+    /// fits, trim and the full `ahv reproduce` report), or is aero only.
+    pub engine: bool,
+}
+
+/// The report of `ahv config presets --json` and `ahv.presets()`: `{"presets": [...]}`.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PresetList {
+    /// The presets in the order `--help` lists them ([`ahv_geometry::presets::PRESETS`]).
+    pub presets: Vec<PresetInfo>,
+}
+
+/// The built-in presets with their descriptions and whether each has an engine: the one list
+/// both front ends print. `engine` is not a table but the preset's own configuration
+/// ([`preset_toml`]) validated, so it follows what the pipeline would build.
+///
+/// # Errors
+/// A preset whose configuration does not validate (a bug of the preset, tested never to
+/// happen).
+pub fn presets() -> Result<PresetList, Error> {
+    let presets = ahv_geometry::presets::PRESETS
+        .iter()
+        .map(|&name| {
+            let text = preset_toml(name).unwrap_or_default();
+            let valid = Config::from_toml_str(&text)?.validate()?;
+            Ok(PresetInfo {
+                name: name.to_string(),
+                description: ahv_geometry::presets::preset_description(name)
+                    .unwrap_or_default()
+                    .to_string(),
+                engine: valid.engine.is_some(),
+            })
+        })
+        .collect::<Result<_, Error>>()?;
+    Ok(PresetList { presets })
+}
+
 /// The commented default configuration file, composed of each crate's commented section.
 pub fn default_toml() -> String {
     let mut text = ahv_geometry::default_toml();
@@ -329,6 +373,33 @@ mod tests {
             v.engine.unwrap().config(),
             &ahv_scramjet::EngineConfig::default()
         );
+    }
+
+    #[test]
+    fn presets_are_listed_in_order_with_their_engines() {
+        let list = presets().unwrap();
+        let names: Vec<&str> = list.presets.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ahv_geometry::presets::PRESETS);
+        for p in &list.presets {
+            assert!(
+                !p.description.is_empty() && !p.description.contains('\n'),
+                "{p:?}"
+            );
+            // The flag is the pipeline's: the preset's configuration validated.
+            let valid = Config::from_toml_str(&preset_toml(&p.name).unwrap())
+                .unwrap()
+                .validate()
+                .unwrap();
+            assert_eq!(p.engine, valid.engine.is_some(), "{}", p.name);
+        }
+        let paper = &list.presets[0];
+        assert!(paper.name == "paper" && paper.engine);
+        let json = serde_json::to_string(&list).unwrap();
+        assert!(
+            json.starts_with("{\"presets\":[{\"name\":\"paper\",\"description\":\""),
+            "{json}"
+        );
+        assert!(json.contains("\",\"engine\":true}"), "{json}");
     }
 
     #[test]

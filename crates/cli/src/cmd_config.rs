@@ -3,7 +3,7 @@
 use anyhow::Result;
 use clap::Subcommand;
 
-use crate::util::{input_error, print_text};
+use crate::util::{input_error, print_json, print_text};
 
 /// `ahv config` subcommands.
 #[derive(Subcommand)]
@@ -27,6 +27,21 @@ pub(crate) enum ConfigCommand {
         #[arg(long, value_parser = ahv::geometry::presets::PRESETS, default_value = "paper")]
         preset: String,
     },
+    /// List the built-in presets: name, one line of description, and whether it has an engine.
+    ///
+    /// A preset with an engine runs the whole pipeline (engine database, the twelve fits, trim,
+    /// corridor, `ahv reproduce`'s full report, `ahv study`); one without is aero only. The
+    /// names are what --preset and a study's `base` take. --json prints
+    /// {"presets": [{"name", "description", "engine"}]}.
+    ///
+    ///   ahv config presets
+    ///   ahv config presets --json
+    #[command(verbatim_doc_comment)]
+    Presets {
+        /// Print one JSON object: {"presets": [{"name", "description", "engine"}]}.
+        #[arg(long)]
+        json: bool,
+    },
     /// Check a configuration file and print every problem (field, value, allowed range).
     ///
     /// Exit code 0 when the file is valid, 2 when it is not TOML, has an unknown key or a wrong
@@ -47,6 +62,22 @@ pub(crate) fn run(cmd: ConfigCommand) -> Result<()> {
             let text = ahv::config::preset_toml(&preset)
                 .ok_or_else(|| input_error(format!("--preset {preset}: unknown")))?;
             print_text(&text)
+        }
+        ConfigCommand::Presets { json } => {
+            let list = ahv::config::presets()?;
+            if json {
+                return print_json(&serde_json::to_value(&list)?);
+            }
+            let width = list.presets.iter().map(|p| p.name.len()).max().unwrap_or(0);
+            let text: Vec<String> = list
+                .presets
+                .iter()
+                .map(|p| {
+                    let engine = if p.engine { "engine" } else { "aero only" };
+                    format!("{:width$}  {engine:9}  {}", p.name, p.description)
+                })
+                .collect();
+            print_text(&text.join("\n"))
         }
         ConfigCommand::Check { file } => {
             let cfg = ahv::request::read_valid_config(Some(&file))?;

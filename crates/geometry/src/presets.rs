@@ -23,6 +23,22 @@ pub fn preset_toml(name: &str) -> Option<&'static str> {
     }
 }
 
+/// The one-line description of a preset (what `ahv config presets` prints beside its name),
+/// `None` for an unknown name. Every name of [`PRESETS`] has one (tested).
+pub fn preset_description(name: &str) -> Option<&'static str> {
+    match name {
+        "paper" => Some(
+            "the vehicle of Li, Lin & Xu (CJA 24, 2011), Tables 1-2: two-ramp forebody, \
+             integrated scramjet, afterbody nozzle, all-moving wings, vertical tail",
+        ),
+        "winged-cone" => Some(
+            "NASA's winged-cone (TM-102610, 1990, Table I) from components: cone-cylinder \
+             fuselage, delta wings with elevons, vertical tail with rudder",
+        ),
+        _ => None,
+    }
+}
+
 /// The raw configuration of a preset, `None` for an unknown name.
 pub fn preset(name: &str) -> Option<Result<VehicleConfig>> {
     preset_toml(name).map(VehicleConfig::from_toml_str)
@@ -174,6 +190,18 @@ deflection = "dr"
 mod tests {
     use super::*;
     use crate::Vehicle;
+
+    #[test]
+    fn every_preset_has_a_one_line_description() {
+        for name in PRESETS {
+            let d = preset_description(name).unwrap_or_else(|| panic!("{name}: no description"));
+            assert!(
+                !d.is_empty() && !d.contains('\n') && d.len() < 200,
+                "{name}: {d:?}"
+            );
+        }
+        assert_eq!(preset_description("x-43"), None);
+    }
 
     #[test]
     fn presets_parse_and_validate() {

@@ -341,8 +341,36 @@ impl PyVehicle {
     }
 }
 
-/// Registers the geometry classes.
+/// The built-in presets: name, one line of description, and whether each has an engine.
+///
+/// The list of ``ahv config presets --json`` (the library's ``ahv::config::presets``); the
+/// names are what ``Vehicle.preset`` and a study's ``base`` take.
+///
+/// Returns
+/// -------
+/// dict
+///     ``{"presets": [{"name": str, "description": str, "engine": bool}, ...]}`` in the order
+///     the CLI lists them; ``engine`` is ``True`` when the preset carries a scramjet (engine
+///     database, fits, trim, the full ``reproduce`` report) and ``False`` for aero only.
+///
+/// Raises
+/// ------
+/// ahv.ConfigError
+///     If a built-in preset does not validate (never, unless the build is broken).
+///
+/// Examples
+/// --------
+///     >>> [p["name"] for p in ahv.presets()["presets"]][:1]
+///     ['paper']
+#[pyfunction]
+fn presets(py: Python<'_>) -> PyResult<Py<PyAny>> {
+    let list = ahv::config::presets().map_err(config_error)?;
+    Ok(crate::convert::report_to_py(py, &list)?.into_any().unbind())
+}
+
+/// Registers the geometry classes and the preset list.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyVehicle>()?;
+    m.add_function(wrap_pyfunction!(presets, m)?)?;
     Ok(())
 }

@@ -71,3 +71,23 @@ def test_winged_cone_wheel_equals_cli(tmp_path):
         for key in ("c_lift", "c_drag", "c_pitch"):
             assert math.isfinite(py[key])
             assert py[key] == cli[key], key
+
+
+def test_presets_lists_every_preset_with_its_engine():
+    """`ahv.presets()` is the library's list: every name `Vehicle.preset` takes, in order, with
+    a one-line description and the engine flag that the vehicle itself reports."""
+    listed = ahv.presets()
+    assert list(listed) == ["presets"]
+    names = [p["name"] for p in listed["presets"]]
+    assert names[0] == "paper" and "winged-cone" in names
+    for p in listed["presets"]:
+        assert set(p) == {"name", "description", "engine"}
+        assert isinstance(p["description"], str) and p["description"]
+        assert "\n" not in p["description"]
+        assert p["engine"] is ahv.Vehicle.preset(p["name"]).has_engine
+
+
+@needs_cli
+def test_presets_equal_the_cli_list():
+    cli = ahv_json("config", "presets")
+    assert cli == ahv.presets()

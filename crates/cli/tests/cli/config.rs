@@ -1,6 +1,6 @@
 //! CLI tests for `ahv config`.
 
-use crate::common::{ahv, tmp};
+use crate::common::{ahv, ahv_json, tmp};
 
 #[test]
 fn default_prints_commented_toml_that_checks() {
@@ -60,9 +60,59 @@ fn help_teaches() {
         &["config", "--help"][..],
         &["config", "default", "--help"],
         &["config", "check", "--help"],
+        &["config", "presets", "--help"],
     ] {
         let out = ahv(args);
         assert!(out.status.success());
         assert!(!out.stdout.is_empty());
     }
+}
+
+#[test]
+fn presets_lists_every_preset_with_its_engine() {
+    let v = ahv_json(&["config", "presets", "--json"]);
+    let lib = serde_json::to_value(ahv::config::presets().unwrap()).unwrap();
+    assert_eq!(v, lib, "the CLI prints the library's list");
+    let list = v["presets"].as_array().unwrap();
+    let names: Vec<&str> = list.iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ahv::geometry::presets::PRESETS);
+    for p in list {
+        let keys: Vec<&String> = p.as_object().unwrap().keys().collect();
+        assert_eq!(keys.len(), 3, "{p}");
+        assert!(!p["description"].as_str().unwrap().is_empty());
+        // Each preset's flag matches what `ahv engine point` does with it: the paper's engine
+        // runs, the winged-cone (aero only) is refused with exit 2.
+        let dir = tmp();
+        let cfg = dir.path().join("v.toml");
+        let text = ahv(&["config", "default", "--preset", p["name"].as_str().unwrap()]).stdout;
+        std::fs::write(&cfg, text).unwrap();
+        let out = ahv(&[
+            "engine",
+            "point",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--mach",
+            "6",
+            "--altitude-km",
+            "30",
+            "--phi",
+            "0.3",
+            "--json",
+        ]);
+        let engine = p["engine"].as_bool().unwrap();
+        assert_eq!(out.status.success(), engine, "{p}: {out:?}");
+        if !engine {
+            assert_eq!(out.status.code(), Some(2), "{p}");
+        }
+    }
+    // The text form: one line per preset, its name first.
+    let out = ahv(&["config", "presets"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), names.len());
+    for (line, name) in lines.iter().zip(&names) {
+        assert!(line.starts_with(name), "{line}");
+    }
+    assert!(text.contains("aero only"), "{text}");
 }

@@ -43,6 +43,7 @@ __all__ = [
     "rayleigh_h2_air",
     # --- geometry ---
     "Vehicle",
+    "presets",
     # --- fit ---
     "Model",
     "fit",

@@ -105,6 +105,10 @@ class Vehicle:
     ) -> dict[str, Any]: ...
     def summary_json(self, de1_deg: float = 0.0, de2_deg: float = 0.0, dr_deg: float = 0.0) -> str: ...
 
+__all__ += ["presets"]
+
+def presets() -> dict[str, Any]: ...
+
 # --- fit ---
 __all__ += ["Model", "fit", "fit_with_report", "lstsq", "design_matrix", "fit_terms", "constrained_lstsq", "search_library", "omp"]
 
