@@ -18,6 +18,12 @@ pub struct EngineDatabase {
     pub mode: Vec<Option<ahv_scramjet::EngineMode>>,
     /// [`ENGINE_VALUES`] columns in that order.
     pub values: Vec<Vec<Option<f64>>>,
+    /// The dual-mode isolator's unstart margin per row
+    /// ([`ahv_scramjet::EnginePoint::unstart_margin`]: 1 in scram mode, 0 at the isolator's
+    /// limit, negative beyond it; `None` at other statuses and for the perfect-gas levels).
+    /// Not a CSV column (the database's CSV is the contract of `ahv engine sweep`); the design
+    /// studies' `unstart_margin` is its smallest value.
+    pub unstart_margin: Vec<Option<f64>>,
 }
 
 impl EngineDatabase {
@@ -40,11 +46,13 @@ impl EngineDatabase {
             |r| r.phi_choke,
         ];
         let values = pick.iter().map(|f| rows.iter().map(f).collect()).collect();
+        let unstart_margin = rows.iter().map(|r| r.unstart_margin).collect();
         EngineDatabase {
             grid,
             status,
             mode,
             values,
+            unstart_margin,
         }
     }
 

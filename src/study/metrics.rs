@@ -26,6 +26,18 @@
 //! 6. **Corridor area** on the fidelity's speed × altitude grid: N_inside Δv Δh \[m/s · km\]
 //!    (each node stands for one cell; the error is of the order of the boundary length times
 //!    the grid step).
+//! 7. **Engine** (the paper's §4.3 conclusions as numbers): at each cruise point's trim the
+//!    afterbody's share of the thrust T_n/(T_c + T_n) (conclusion 1: 60–80 %); over the
+//!    design's engine database (Table 3's ranges at the fidelity's steps) the number of
+//!    `unstarted` and `choked` rows and the **unstart margin**, the smallest
+//!    (Π_max − Π)/(Π_max − 1) of the dual-mode isolator (Π = p3/p2 of the shock train, Π_max
+//!    its normal-shock limit, [`ahv_scramjet::dualmode::unstart_margin`]) with the row where it
+//!    occurs; and the **fixed-δT Mach trend** of the uninstalled thrust T_c at the study's δT
+//!    values and Mach numbers (α, β 0, altitude of the `[metrics]` section): one-sided slopes
+//!    (T_c(M_{j+1}) − T_c(M_j))/(M_{j+1} − M_j) \[N per unit Mach\] between consecutive Mach
+//!    numbers, and whether T_c rises at a falling rate (conclusion 3: every slope > 0 and each
+//!    below the one before, at every δT; `false` when the engine does not run at a point).
+//!    Specific impulse is `isp_s_k` at each trim (5.).
 //!
 //! A value the physics cannot give is `None` beside its status: no trim root gives no α, δe, δT,
 //! no short period and no engine point; a choked engine gives no Isp. A design whose patch is
@@ -34,14 +46,14 @@
 
 use super::Study;
 pub use crate::pipeline::MachLiftToDrag;
-use crate::pipeline::{FlightPoint, Pipeline, Step};
+use crate::pipeline::{EngineDatabase, EngineGrid, FlightPoint, Pipeline, Step};
 use ahv_dynamics::corridor::CorridorOptions;
 use ahv_dynamics::linearize::linearize;
 use ahv_dynamics::trim::TrimStatus;
 use ahv_fit::{FitOptions, FitSet, Model, ModelInputs};
 use ahv_geometry::Deflections;
 use ahv_geometry::summary::GeometrySummary;
-use ahv_scramjet::{EngineStatus, FlightState};
+use ahv_scramjet::{EngineInputs, EngineStatus, FlightState};
 use serde::{Deserialize, Serialize};
 
 /// The α axis of the maximum-L/D metrics \[deg\]: −2° to 10° by 0.5° (Table 3's α range).
@@ -108,6 +120,133 @@ pub fn stability_derivatives(model: &Model) -> StabilityDerivatives {
     }
 }
 
+/// The uninstalled thrust at one Mach number of a fixed-δT trend.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrendPoint {
+    /// Free-stream Mach number.
+    pub mach: f64,
+    /// The engine's status there.
+    pub status: EngineStatus,
+    /// Uninstalled thrust T_c \[N\] (status `ok`).
+    pub thrust_uninstalled_n: Option<f64>,
+}
+
+/// The fixed-δT Mach trend of the uninstalled thrust at one δT (the paper's §4.3 conclusion 3:
+/// T_c rises with Mach at a falling rate).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ThrustTrend {
+    /// The equivalence ratio δT.
+    pub phi: f64,
+    /// T_c at each of the study's trend Mach numbers, in order.
+    pub points: Vec<TrendPoint>,
+    /// One-sided slopes (T_c(M_{j+1}) − T_c(M_j))/(M_{j+1} − M_j) between consecutive points
+    /// \[N per unit Mach\]; `None` where either point has no T_c.
+    pub slopes_n: Vec<Option<f64>>,
+}
+
+impl ThrustTrend {
+    /// The trend of `points` (ascending Mach) at `phi`, with its slopes.
+    pub fn new(phi: f64, points: Vec<TrendPoint>) -> ThrustTrend {
+        let slopes_n = points
+            .windows(2)
+            .map(
+                |w| match (w[0].thrust_uninstalled_n, w[1].thrust_uninstalled_n) {
+                    (Some(a), Some(b)) => Some((b - a) / (w[1].mach - w[0].mach)),
+                    _ => None,
+                },
+            )
+            .collect();
+        ThrustTrend {
+            phi,
+            points,
+            slopes_n,
+        }
+    }
+
+    /// T_c rises with Mach at a falling rate: every slope is defined and > 0, and each is below
+    /// the one before (with two Mach numbers: the one slope > 0).
+    pub fn rises_at_falling_rate(&self) -> bool {
+        let s: Option<Vec<f64>> = self.slopes_n.iter().copied().collect();
+        match s {
+            Some(s) if !s.is_empty() => {
+                s.iter().all(|&x| x > 0.0) && s.windows(2).all(|w| w[1] < w[0])
+            }
+            _ => false,
+        }
+    }
+}
+
+/// The engine over a design's engine database: Table 3's ranges at the study's fidelity.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EngineGridMetrics {
+    /// Rows of the database.
+    pub rows: usize,
+    /// Rows with status `unstarted` (any reason).
+    pub unstarted_points: usize,
+    /// Rows with status `choked`.
+    pub choked_points: usize,
+    /// The smallest unstart margin over the rows that have one
+    /// ([`EngineDatabase::unstart_margin`]); `None` when none has (perfect-gas levels).
+    pub unstart_margin: Option<f64>,
+    /// The first row (in database order) where that smallest margin occurs.
+    pub unstart_margin_at: Option<EngineInputs>,
+}
+
+impl EngineGridMetrics {
+    /// The counts and the smallest unstart margin of `db`.
+    pub fn of(db: &EngineDatabase) -> EngineGridMetrics {
+        let count = |s: EngineStatus| db.status.iter().filter(|&&x| x == s).count();
+        let mut best: Option<(usize, f64)> = None;
+        for (i, m) in db.unstart_margin.iter().enumerate() {
+            if let Some(m) = m.filter(|m| m.is_finite())
+                && best.is_none_or(|(_, b)| m < b)
+            {
+                best = Some((i, m));
+            }
+        }
+        EngineGridMetrics {
+            rows: db.rows(),
+            unstarted_points: count(EngineStatus::Unstarted),
+            choked_points: count(EngineStatus::Choked),
+            unstart_margin: best.map(|(_, m)| m),
+            unstart_margin_at: best.map(|(i, _)| EngineInputs {
+                mach: db.axis_value(0, i),
+                alpha_deg: db.axis_value(1, i),
+                beta_deg: db.axis_value(2, i),
+                altitude_km: db.axis_value(3, i),
+                phi: db.axis_value(4, i),
+            }),
+        }
+    }
+}
+
+/// The fixed-δT Mach trends of T_c in `db` (a grid of one α, β and altitude): one per δT.
+pub fn thrust_trends(db: &EngineDatabase) -> Vec<ThrustTrend> {
+    let tc = db.column("thrust_uninstalled_n").unwrap_or(&[]);
+    let g = &db.grid;
+    g.phi
+        .iter()
+        .enumerate()
+        .map(|(ip, &phi)| {
+            let points = g
+                .mach
+                .iter()
+                .enumerate()
+                .map(|(im, &mach)| {
+                    // Rows nest mach, alpha, beta, altitude, phi: one of each but Mach and δT.
+                    let i = im * g.phi.len() + ip;
+                    TrendPoint {
+                        mach,
+                        status: db.status[i],
+                        thrust_uninstalled_n: tc.get(i).copied().flatten(),
+                    }
+                })
+                .collect();
+            ThrustTrend::new(phi, points)
+        })
+        .collect()
+}
+
 /// What a design does at one cruise point.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CruiseMetrics {
@@ -139,6 +278,10 @@ pub struct CruiseMetrics {
     /// configuration's nose radius) and every panel's, radiative-equilibrium wall \[W/m²\].
     #[serde(default)]
     pub peak_heat_flux_w_m2: Option<f64>,
+    /// The afterbody's share of the thrust at the trim, T_n/(T_c + T_n) (engine `ok` with a
+    /// positive thrust; the paper's conclusion 1: 60–80 % at the cruise δT).
+    #[serde(default)]
+    pub afterbody_share: Option<f64>,
 }
 
 /// The metrics of a design that ran.
@@ -163,6 +306,30 @@ pub struct DesignMetrics {
     /// The largest [`CruiseMetrics::peak_heat_flux_w_m2`] over the cruise points \[W/m²\].
     #[serde(default)]
     pub peak_heat_flux_w_m2: Option<f64>,
+    /// Statuses and the unstart margin over the design's engine database.
+    #[serde(default)]
+    pub engine_grid: Option<EngineGridMetrics>,
+    /// The fixed-δT Mach trends of T_c, one per study δT ([`Study::thrust_trend`]).
+    #[serde(default)]
+    pub thrust_trend: Vec<ThrustTrend>,
+    /// Conclusion 3: T_c rises at a falling rate at every study δT
+    /// ([`ThrustTrend::rises_at_falling_rate`]).
+    #[serde(default)]
+    pub thrust_rises_at_falling_rate: Option<bool>,
+}
+
+impl DesignMetrics {
+    /// The smallest thrust-trend slope over every δT and Mach pair \[N per unit Mach\]: how far
+    /// the design is from T_c rising with Mach everywhere (> 0: it rises at every δT). `None`
+    /// when a slope is missing (the engine does not run at a trend point) or there is no trend.
+    pub fn thrust_mach_slope_min_n(&self) -> Option<f64> {
+        let all: Option<Vec<f64>> = self
+            .thrust_trend
+            .iter()
+            .flat_map(|t| t.slopes_n.iter().copied())
+            .collect();
+        all?.into_iter().reduce(f64::min)
+    }
 }
 
 /// One row of a study.
@@ -231,10 +398,22 @@ impl Study {
                 cause: e.into(),
             }
         })?;
+        let t = &self.thrust_trend;
+        let thrust_trend = thrust_trends(&p.engine_database(&EngineGrid {
+            mach: t.mach.clone(),
+            alpha_deg: vec![t.alpha_deg],
+            beta_deg: vec![0.0],
+            altitude_km: vec![t.altitude_km],
+            phi: t.phi.clone(),
+        })?);
+        let thrust_rises_at_falling_rate = Some(
+            !thrust_trend.is_empty() && thrust_trend.iter().all(ThrustTrend::rises_at_falling_rate),
+        );
         let fitted = p
             .aero_db(&self.fidelity.aero_grid())?
             .engine_db(&self.fidelity.engine_grid())?
             .fit_with(&set, &FitOptions::default())?;
+        let engine_grid = Some(EngineGridMetrics::of(&fitted.engine));
         let flight = fitted.flight();
         let derivatives = stability_derivatives(&fitted.fits.model);
         let opts = CorridorOptions::default();
@@ -261,6 +440,9 @@ impl Study {
             corridor_area_m_s_km: inside as f64 * dv * dh,
             corridor_nodes_inside: inside,
             peak_heat_flux_w_m2,
+            engine_grid,
+            thrust_trend,
+            thrust_rises_at_falling_rate,
         })
     }
 }
@@ -342,6 +524,10 @@ fn cruise_metrics(
         fuel_flow_kg_s: engine.as_ref().and_then(|e| e.fuel_flow_kg_s),
         friction_share: viscous.0.filter(|x| x.is_finite()),
         peak_heat_flux_w_m2: viscous.1.filter(|x| x.is_finite()),
+        afterbody_share: engine
+            .as_ref()
+            .and_then(|e| e.afterbody_share)
+            .filter(|x| x.is_finite()),
     })
 }
 
@@ -418,6 +604,196 @@ cruise = [[1788.2, 24.4]]
         assert_eq!((c.isp_s, c.fuel_flow_kg_s), (None, None));
         assert!(m.max_l_over_d.is_some() && m.volume_m3 > 0.0);
         assert!(c.friction_share.is_some());
+    }
+
+    fn trend(phi: f64, points: &[(f64, Option<f64>)]) -> ThrustTrend {
+        ThrustTrend::new(
+            phi,
+            points
+                .iter()
+                .map(|&(mach, t)| TrendPoint {
+                    mach,
+                    status: if t.is_some() {
+                        EngineStatus::Ok
+                    } else {
+                        EngineStatus::Choked
+                    },
+                    thrust_uninstalled_n: t,
+                })
+                .collect(),
+        )
+    }
+
+    #[test]
+    fn trend_slopes_are_one_sided_differences_and_conclusion_3_needs_all_of_them() {
+        // Non-uniform Mach steps: (300 − 200)/0.5 = 200, (350 − 300)/1.5 = 33.3.
+        let t = trend(
+            0.5,
+            &[(5.0, Some(200.0)), (5.5, Some(300.0)), (7.0, Some(350.0))],
+        );
+        assert_eq!(t.slopes_n[0], Some(200.0));
+        assert!((t.slopes_n[1].unwrap() - 50.0 / 1.5).abs() < 1e-12);
+        assert!(t.rises_at_falling_rate());
+        // Rising at a growing rate, falling, mixed, flat: not conclusion 3.
+        for pts in [
+            [(5.0, Some(1.0)), (6.0, Some(2.0)), (7.0, Some(4.0))],
+            [(5.0, Some(3.0)), (6.0, Some(2.0)), (7.0, Some(1.0))],
+            [(5.0, Some(1.0)), (6.0, Some(3.0)), (7.0, Some(2.0))],
+            [(5.0, Some(1.0)), (6.0, Some(1.0)), (7.0, Some(1.0))],
+        ] {
+            assert!(!trend(0.5, &pts).rises_at_falling_rate(), "{pts:?}");
+        }
+        // A point where the engine does not run: no slope there, and not conclusion 3.
+        let t = trend(1.0, &[(5.0, None), (6.0, Some(2.0)), (7.0, Some(3.0))]);
+        assert_eq!(t.slopes_n, vec![None, Some(1.0)]);
+        assert!(!t.rises_at_falling_rate());
+        // Two Mach numbers: one positive slope is enough.
+        assert!(trend(0.1, &[(5.0, Some(1.0)), (7.0, Some(2.0))]).rises_at_falling_rate());
+    }
+
+    #[test]
+    fn the_grid_margin_is_the_smallest_over_the_rows_and_its_sign_is_the_unstart() {
+        // A narrow burner (A4/A3 1.3) at Mach 5-7, α 0, 30 km over δT 0-1: ram mode and, at the
+        // richest points, shock trains that leave the isolator.
+        let p = Pipeline::default_vehicle()
+            .unwrap()
+            .patch(&[("engine.burner_area_ratio", toml::Value::Float(1.3))])
+            .unwrap();
+        let db = p
+            .engine_database(&EngineGrid {
+                mach: vec![5.0, 6.0, 7.0],
+                alpha_deg: vec![0.0],
+                beta_deg: vec![0.0],
+                altitude_km: vec![30.0],
+                phi: crate::pipeline::range(0.0, 1.0, 0.1),
+            })
+            .unwrap();
+        let g = EngineGridMetrics::of(&db);
+        assert_eq!(g.rows, 33);
+        let unstarted = db
+            .status
+            .iter()
+            .filter(|s| **s == EngineStatus::Unstarted)
+            .count();
+        assert_eq!(g.unstarted_points, unstarted);
+        assert!(g.unstarted_points > 0, "{g:?}");
+        let all: Vec<f64> = db.unstart_margin.iter().flatten().copied().collect();
+        let min = all.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(g.unstart_margin, Some(min));
+        assert!(min < 0.0, "{g:?}");
+        // Every row's margin agrees with its status: ≥ 0 when the engine runs, < 0 when its
+        // shock train left the isolator; every running dual-mode row has one.
+        for (i, m) in db.unstart_margin.iter().enumerate() {
+            match db.status[i] {
+                EngineStatus::Ok => assert!(m.unwrap() >= 0.0 && m.unwrap() <= 1.0, "{i}"),
+                EngineStatus::Unstarted => assert!(m.is_none_or(|m| m < 0.0), "{i}"),
+                _ => assert!(m.is_none(), "{i}"),
+            }
+        }
+        // The reported row is the minimum's, in the grid's units.
+        let at = g.unstart_margin_at.unwrap();
+        let point = p.engine_point(&at.flight_state()).unwrap();
+        assert_eq!(point.unstart_margin, Some(min));
+        assert_eq!(point.status, EngineStatus::Unstarted);
+        // The trend of the same grid's row: T_c per δT in Mach order.
+        let trends = thrust_trends(&db);
+        assert_eq!(trends.len(), 11);
+        let tc = db.column("thrust_uninstalled_n").unwrap();
+        assert_eq!(trends[3].phi, db.grid.phi[3]);
+        for (im, pt) in trends[3].points.iter().enumerate() {
+            assert_eq!(pt.thrust_uninstalled_n, tc[im * 11 + 3]);
+        }
+    }
+
+    /// The default vehicle through the engine metrics: the afterbody share at the trim is the
+    /// engine point's T_n/T there, and the trend is the engine's own T_c at Mach 5, 6, 7.
+    #[test]
+    fn engine_metrics_of_the_default_vehicle() {
+        let text = r#"
+[study]
+base = "paper"
+sampling = "grid"
+fidelity = "quick"
+[[parameter]]
+path = "engine.burner_area_ratio"
+values = [2.0]
+[metrics]
+cruise = [[1788.2, 24.4]]
+thrust_phi = [0.1, 0.5]
+"#;
+        let s = Study::from_toml_str(text, &|_| Err(std::io::ErrorKind::NotFound.into())).unwrap();
+        let d = s.evaluate(0, &[2.0]);
+        assert_eq!(d.status, DesignStatus::Ok, "{:?}", d.error);
+        let cells = s.metric_cells(&d);
+        let m = d.metrics.unwrap();
+        let c = &m.cruise[0];
+        assert_eq!(c.trim_status, TrimStatus::Trimmed, "{c:?}");
+        let p = Pipeline::default_vehicle().unwrap();
+        let fs = FlightState {
+            mach: 1788.2
+                / ahv_gas::atmosphere::us76(24.4e3)
+                    .unwrap()
+                    .speed_of_sound_m_s,
+            alpha_rad: c.alpha_deg.unwrap().to_radians(),
+            beta_rad: 0.0,
+            altitude_m: 24.4e3,
+            phi: c.phi.unwrap(),
+        };
+        let e = p.engine_point(&fs).unwrap();
+        let share = e.thrust_afterbody_n.unwrap() / e.thrust_n.unwrap();
+        assert!(
+            (c.afterbody_share.unwrap() - share).abs() <= 1e-6 * share,
+            "{c:?}"
+        );
+        assert!(share > 0.0 && share < 1.0);
+        // Trend: T_c(6) − T_c(5) at δT 0.5, from the engine directly.
+        let tc = |mach: f64, phi: f64| {
+            p.engine_point(&FlightState {
+                mach,
+                alpha_rad: 0.0,
+                beta_rad: 0.0,
+                altitude_m: 30e3,
+                phi,
+            })
+            .unwrap()
+            .thrust_uninstalled_n
+            .unwrap()
+        };
+        let t = &m.thrust_trend[1];
+        assert_eq!(t.phi, 0.5);
+        assert_eq!(t.slopes_n[0], Some(tc(6.0, 0.5) - tc(5.0, 0.5)));
+        assert_eq!(t.slopes_n[1], Some(tc(7.0, 0.5) - tc(6.0, 0.5)));
+        // Today's engine: T_c rises at δT 0.1 and falls above δT ≈ 0.4 (the issue's finding),
+        // so conclusion 3 does not hold; the quick grid runs without unstart (margin > 0).
+        assert!(m.thrust_trend[0].slopes_n.iter().all(|x| x.unwrap() > 0.0));
+        assert!(t.slopes_n.iter().any(|x| x.unwrap() < 0.0), "{t:?}");
+        assert_eq!(m.thrust_rises_at_falling_rate, Some(false));
+        let g = m.engine_grid.unwrap();
+        assert_eq!((g.rows, g.unstarted_points), (2100, 0), "{g:?}");
+        assert!(g.unstart_margin.unwrap() > 0.0 && g.unstart_margin.unwrap() < 1.0);
+        // The cells: names by point, δT and Mach pair.
+        let cols = s.metric_columns();
+        let cell = |name: &str| {
+            let k = cols
+                .iter()
+                .position(|c| c == name)
+                .unwrap_or_else(|| panic!("{name}"));
+            cells[k].clone()
+        };
+        assert_eq!(cell("afterbody_share_1").number(), c.afterbody_share);
+        assert_eq!(
+            cell("thrust_mach_slope_n_phi_0p5_mach_6_7").number(),
+            t.slopes_n[1]
+        );
+        assert_eq!(cell("unstarted_points").number(), Some(0.0));
+        assert_eq!(cell("thrust_rises_at_falling_rate").text(), "false");
+        let smallest = m
+            .thrust_trend
+            .iter()
+            .flat_map(|t| t.slopes_n.iter().map(|x| x.unwrap()))
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(cell("thrust_mach_slope_min_n").number(), Some(smallest));
+        assert!(smallest < 0.0);
     }
 
     #[test]

@@ -49,8 +49,8 @@ pub mod sampling;
 pub mod sensitivity;
 
 pub use metrics::{
-    CruiseMetrics, DesignMetrics, DesignResult, DesignStatus, MachLiftToDrag, StabilityDerivatives,
-    stability_derivatives,
+    CruiseMetrics, DesignMetrics, DesignResult, DesignStatus, EngineGridMetrics, MachLiftToDrag,
+    StabilityDerivatives, ThrustTrend, TrendPoint, stability_derivatives,
 };
 pub use output::{Cell, Chunk};
 
@@ -244,6 +244,36 @@ impl Parameter {
     }
 }
 
+/// Where the fixed-δT Mach trend of the uninstalled thrust is taken (`[metrics]` keys
+/// `thrust_phi`, `thrust_mach`, `thrust_alpha_deg`, `thrust_altitude_km`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ThrustTrendSpec {
+    /// The δT values, each in (0, 1].
+    pub phi: Vec<f64>,
+    /// The Mach numbers, ascending (at least two).
+    pub mach: Vec<f64>,
+    /// Angle of attack \[deg\] (β is 0).
+    pub alpha_deg: f64,
+    /// Geometric altitude \[km\].
+    pub altitude_km: f64,
+}
+
+/// The default trend δT values: (0, 1] from a lean to the stoichiometric engine.
+pub const DEFAULT_THRUST_PHI: [f64; 5] = [0.1, 0.25, 0.5, 0.75, 1.0];
+
+impl Default for ThrustTrendSpec {
+    /// δT 0.1, 0.25, 0.5, 0.75, 1 at Mach 5, 6, 7, α 0, 30 km: Fig. 6's condition and that of
+    /// `ahv reproduce`'s Mach-trend table.
+    fn default() -> Self {
+        ThrustTrendSpec {
+            phi: DEFAULT_THRUST_PHI.to_vec(),
+            mach: DEFAULT_MACH.to_vec(),
+            alpha_deg: 0.0,
+            altitude_km: 30.0,
+        }
+    }
+}
+
 /// A validated study: the resolved base configuration, the parameters and every design's
 /// parameter values. Its JSON form ([`Study::plan_json`]) is what a worker needs to run a chunk.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -266,6 +296,8 @@ pub struct Study {
     pub cruise: Vec<FlightPoint>,
     /// Mach numbers of the maximum-L/D metrics.
     pub mach: Vec<f64>,
+    /// The fixed-δT Mach trend of the uninstalled thrust.
+    pub thrust_trend: ThrustTrendSpec,
     /// Each design's parameter values, in parameter order.
     pub designs: Vec<Vec<f64>>,
     /// The optimization problem of the `[optimize]` section (`ahv study optimize`).
@@ -331,6 +363,10 @@ struct RawParameter {
 struct RawMetrics {
     cruise: Option<Vec<Vec<f64>>>,
     mach: Option<Vec<f64>>,
+    thrust_phi: Option<Vec<f64>>,
+    thrust_mach: Option<Vec<f64>>,
+    thrust_alpha_deg: Option<f64>,
+    thrust_altitude_km: Option<f64>,
 }
 
 /// Most designs in one study.
@@ -344,6 +380,35 @@ pub const DEFAULT_CRUISE: [FlightPoint; 3] = FlightPoint::TABLE6;
 
 /// The default Mach numbers of the maximum-L/D metrics (Figs. 3–4).
 pub const DEFAULT_MACH: [f64; 3] = [5.0, 6.0, 7.0];
+
+/// The base configuration as the TOML table that parameter paths are looked up in: every
+/// serialized field, and the engine's optional lengths and ratios that a file may leave out
+/// (`engine.isolator_length_m`, `engine.nozzle_area_ratio`, `engine.combustor_length_m`) at
+/// the values the engine resolves for this vehicle, so that they are numeric study parameters
+/// with the base's own value (a design that sets one sets it explicitly; the base keeps
+/// deriving it from the geometry).
+fn parameter_table(config: &Config) -> toml::Table {
+    let mut table: toml::Table = toml::to_string(config)
+        .ok()
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_default();
+    if let Ok(valid) = config.clone().validate()
+        && let Some(engine) = valid.engine
+        && let Some(section) = table
+            .entry("engine")
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+            .as_table_mut()
+    {
+        for (key, v) in [
+            ("isolator_length_m", engine.isolator_length_m()),
+            ("nozzle_area_ratio", engine.nozzle_area_ratio()),
+            ("combustor_length_m", engine.combustor_length_m()),
+        ] {
+            section.entry(key).or_insert_with(|| toml::Value::Float(v));
+        }
+    }
+    table
+}
 
 /// Looks up a dotted path in a TOML table.
 fn lookup<'a>(t: &'a toml::Table, path: &str) -> Option<&'a toml::Value> {
@@ -457,10 +522,7 @@ impl Study {
             );
         }
 
-        let table: toml::Table = toml::to_string(&base_config)
-            .ok()
-            .and_then(|t| t.parse().ok())
-            .unwrap_or_default();
+        let table = parameter_table(&base_config);
         if raw.parameter.is_empty() {
             bad(
                 "parameter",
@@ -601,6 +663,48 @@ impl Study {
             );
         }
 
+        let dt = ThrustTrendSpec::default();
+        let m = &raw.metrics;
+        let thrust_trend = ThrustTrendSpec {
+            phi: m.thrust_phi.clone().unwrap_or(dt.phi),
+            mach: m.thrust_mach.clone().unwrap_or(dt.mach),
+            alpha_deg: m.thrust_alpha_deg.unwrap_or(dt.alpha_deg),
+            altitude_km: m.thrust_altitude_km.unwrap_or(dt.altitude_km),
+        };
+        let t = &thrust_trend;
+        let ascending = |v: &[f64]| v.windows(2).all(|w| w[0] < w[1]);
+        if t.phi.is_empty() || !t.phi.iter().all(|p| *p > 0.0 && *p <= 1.0) || !ascending(&t.phi) {
+            bad(
+                "metrics.thrust_phi",
+                format!("{:?}", t.phi),
+                "a non-empty ascending list of equivalence ratios in (0, 1]",
+            );
+        }
+        if t.mach.len() < 2
+            || !t.mach.iter().all(|m| (1.5..=25.0).contains(m))
+            || !ascending(&t.mach)
+        {
+            bad(
+                "metrics.thrust_mach",
+                format!("{:?}", t.mach),
+                "at least two ascending Mach numbers 1.5-25",
+            );
+        }
+        if !(t.alpha_deg.is_finite() && t.alpha_deg.abs() <= 20.0) {
+            bad(
+                "metrics.thrust_alpha_deg",
+                t.alpha_deg.to_string(),
+                "-20 to 20 deg",
+            );
+        }
+        if !(0.0..=80.0).contains(&t.altitude_km) {
+            bad(
+                "metrics.thrust_altitude_km",
+                t.altitude_km.to_string(),
+                "0 to 80 km",
+            );
+        }
+
         let mut designs = Vec::new();
         if let (Some(sampling), true) = (sampling, parameters.len() == raw.parameter.len()) {
             let dims = parameters.len();
@@ -680,6 +784,7 @@ impl Study {
             parameters,
             cruise,
             mach,
+            thrust_trend,
             designs,
             optimize: None,
             plots: plots::PlotSpec::default(),
@@ -706,10 +811,7 @@ impl Study {
 
     /// The base configuration's own values of the parameters (the base vehicle as a design).
     pub fn base_values(&self) -> Vec<f64> {
-        let table: toml::Table = toml::to_string(&self.base_config)
-            .ok()
-            .and_then(|t| t.parse().ok())
-            .unwrap_or_default();
+        let table = parameter_table(&self.base_config);
         self.parameters
             .iter()
             .map(|p| match lookup(&table, &p.path) {
@@ -934,6 +1036,100 @@ mach = [0.5]
         )
         .unwrap_err();
         assert!(e.to_string().contains("engine"), "{e}");
+    }
+
+    #[test]
+    fn engine_parameters_are_study_parameters_with_the_engines_own_base_values() {
+        // A float field, and optional ones a file leaves out: the engine's resolved values.
+        let text = r#"
+[study]
+sampling = "grid"
+[[parameter]]
+path = "engine.burner_area_ratio"
+values = [1.5, 2.0]
+[[parameter]]
+path = "engine.isolator_length_m"
+values = [0.3]
+[[parameter]]
+path = "engine.nozzle_area_ratio"
+values = [1.0]
+[[parameter]]
+path = "vehicle.delta_outernozzle_deg"
+values = [11.0]
+"#;
+        let s = Study::from_toml_str(text, &no_file).unwrap();
+        assert_eq!(s.design_count(), 2);
+        let engine = crate::pipeline::Pipeline::default_vehicle().unwrap();
+        let e = engine.engine().unwrap();
+        let base = s.base_values();
+        assert_eq!(base[0], 2.0);
+        assert_eq!(base[1], e.isolator_length_m());
+        assert!((base[1] - e.combustor_length_m() / 3.0).abs() < 1e-15);
+        assert_eq!(base[2], e.nozzle_area_ratio());
+        assert_eq!(base[2], e.geometry().internal_nozzle_area_ratio());
+        assert_eq!(base[3], 11.0);
+        // A design sets them explicitly, and the engine uses them.
+        let p =
+            crate::pipeline::Pipeline::patched(&s.base_config, &s.patch(&s.designs[0])).unwrap();
+        let e = p.engine().unwrap();
+        assert_eq!(e.config().burner_area_ratio, 1.5);
+        assert_eq!(e.isolator_length_m(), 0.3);
+        assert_eq!(e.nozzle_area_ratio(), 1.0);
+        // Not a field at all, and a non-numeric one.
+        let e = Study::from_toml_str(
+            "[study]\nsampling = \"grid\"\n[[parameter]]\npath = \"engine.no_such\"\nvalues = [1.0]\n[[parameter]]\npath = \"engine.combustor\"\nvalues = [1.0]\n",
+            &no_file,
+        )
+        .unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("parameter[0].path") && msg.contains("engine.no_such"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("parameter[1].path") && msg.contains("a string"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn the_thrust_trend_keys_are_checked() {
+        let s = Study::from_toml_str(
+            "[study]\nsampling = \"grid\"\n[[parameter]]\npath = \"vehicle.wing.span_m\"\nvalues = [0.33]\n",
+            &no_file,
+        )
+        .unwrap();
+        assert_eq!(s.thrust_trend, ThrustTrendSpec::default());
+        let cols = s.metric_columns();
+        assert!(cols.contains(&"thrust_mach_slope_n_phi_0p25_mach_5_6".to_string()));
+        assert!(cols.contains(&"thrust_mach_slope_n_phi_1_mach_6_7".to_string()));
+        assert!(cols.contains(&"afterbody_share_3".to_string()));
+        assert_eq!(cols.last().unwrap(), "thrust_rises_at_falling_rate");
+        let text = r#"
+[study]
+sampling = "grid"
+[[parameter]]
+path = "vehicle.wing.span_m"
+values = [0.33]
+[metrics]
+thrust_phi = [0.0, 0.5]
+thrust_mach = [6.0]
+thrust_alpha_deg = 30.0
+thrust_altitude_km = 90.0
+"#;
+        let e = Study::from_toml_str(text, &no_file).unwrap_err();
+        let Error::Invalid(p) = &e else { panic!("{e}") };
+        let fields: Vec<&str> = p.iter().map(|p| p.field.as_str()).collect();
+        assert_eq!(
+            fields,
+            [
+                "metrics.thrust_phi",
+                "metrics.thrust_mach",
+                "metrics.thrust_alpha_deg",
+                "metrics.thrust_altitude_km"
+            ]
+        );
+        assert!(e.to_string().contains("[0.0, 0.5]") && e.to_string().contains("(0, 1]"));
     }
 
     #[test]

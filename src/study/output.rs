@@ -2,7 +2,9 @@
 //! summary, and the chunk documents a run writes (and a rerun reads back) for resume.
 //!
 //! Columns, in order: `design`, each parameter under its configuration path, the metrics
-//! ([`Study::columns`]), `status`. Per cruise point `k` (1-based) the columns end in `_k`. A value
+//! ([`Study::columns`]), `status`. Per cruise point `k` (1-based) the columns end in `_k`; the
+//! fixed-δT thrust trend's slopes are named by δT and Mach pair
+//! (`thrust_mach_slope_n_phi_0p5_mach_5_6`). A value
 //! the physics cannot give is an empty cell (JSON `null`) beside its status; floats are written
 //! as Rust's shortest round-trip text, so a chunk read back gives the same bits, and the table
 //! rendered from chunks read back is the same bytes as the one rendered from chunks in memory.
@@ -134,10 +136,27 @@ impl Study {
                 "fuel_flow_kg_s",
                 "friction_share",
                 "peak_heat_flux_w_m2",
+                "afterbody_share",
             ] {
                 c.push(format!("{n}_{k}"));
             }
         }
+        for n in ["unstart_margin", "unstarted_points", "choked_points"] {
+            c.push(n.into());
+        }
+        let t = &self.thrust_trend;
+        for &phi in &t.phi {
+            for w in t.mach.windows(2) {
+                c.push(format!(
+                    "thrust_mach_slope_n_phi_{}_mach_{}_{}",
+                    mach_tag(phi),
+                    mach_tag(w[0]),
+                    mach_tag(w[1])
+                ));
+            }
+        }
+        c.push("thrust_mach_slope_min_n".into());
+        c.push("thrust_rises_at_falling_rate".into());
         c
     }
 
@@ -190,10 +209,24 @@ impl Study {
                     c.push(num(p.fuel_flow_kg_s));
                     c.push(num(p.friction_share));
                     c.push(num(p.peak_heat_flux_w_m2));
+                    c.push(num(p.afterbody_share));
                 }
-                None => c.extend(std::iter::repeat_n(Cell::Num(None), 11)),
+                None => c.extend(std::iter::repeat_n(Cell::Num(None), 12)),
             }
         }
+        let g = m.engine_grid.as_ref();
+        c.push(num(g.and_then(|g| g.unstart_margin)));
+        c.push(Cell::Count(g.map(|g| g.unstarted_points)));
+        c.push(Cell::Count(g.map(|g| g.choked_points)));
+        let t = &self.thrust_trend;
+        for &phi in &t.phi {
+            let trend = m.thrust_trend.iter().find(|x| x.phi == phi);
+            for j in 0..t.mach.len().saturating_sub(1) {
+                c.push(num(trend.and_then(|x| x.slopes_n.get(j).copied().flatten())));
+            }
+        }
+        c.push(num(m.thrust_mach_slope_min_n()));
+        c.push(Cell::Flag(m.thrust_rises_at_falling_rate));
         c
     }
 

@@ -28,7 +28,9 @@ pub(crate) enum EngineCommand {
     /// would choke, a shock train in the isolator raises the pressure (`isolator_pressure_ratio`
     /// p3/p2) and the burner runs subsonic to a thermal throat at its exit: `mode` = `ram`. When
     /// that back-pressure exceeds the isolator's normal-shock limit the engine is `unstarted`
-    /// (`unstart_reason` = `shock_train_exceeds_isolator`).
+    /// (`unstart_reason` = `shock_train_exceeds_isolator`). `isolator_limit_pressure_ratio` is
+    /// that limit and `unstart_margin` = (limit - p3/p2)/(limit - 1) the unused fraction of it:
+    /// 1 in scram mode, 0 at the limit, negative when unstarted by the shock train.
     ///
     /// Example: ahv engine point --mach 6 --alpha 0 --altitude-km 30 --phi 0.3 --json
     Point(PointArgs),
@@ -216,6 +218,11 @@ fn point(a: PointArgs) -> Result<()> {
     t += &row("fuel_flow_kg_s", p.fuel_flow_kg_s);
     t += &row("phi_choke", p.phi_choke);
     t += &row("isolator_pressure_ratio", p.isolator_pressure_ratio);
+    t += &row(
+        "isolator_limit_pressure_ratio",
+        p.isolator_limit_pressure_ratio,
+    );
+    t += &row("unstart_margin", p.unstart_margin);
     t += &row("thrust_uninstalled_n", p.thrust_uninstalled_n);
     t += &row("thrust_afterbody_n", p.thrust_afterbody_n);
     t += &row("thrust_n", p.thrust_n);

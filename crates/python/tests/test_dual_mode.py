@@ -145,3 +145,37 @@ def test_sweep_has_a_mode_column():
                                beta_deg=[0.0], altitude_km=[30.0], phi=[0.0, 1.0])
     assert perfect["status"] == ["ok", "choked"]
     assert perfect["mode"] == ["scram", None]
+
+
+@pytest.mark.parametrize("mach", [5.0, 7.0])
+@pytest.mark.parametrize("altitude_km", [25.0, 35.0])
+def test_isolator_limit_is_cantera_airs_normal_shock(gas, mach, altitude_km):
+    """The isolator's limit (`isolator_limit_pressure_ratio`) is the normal shock of the
+    thermally perfect air at the isolator entry: mass, momentum and energy across a constant
+    area, solved here with Cantera's 21/79 air (ideal gas, frozen) on the subsonic branch, to
+    1e-6. The margin of a scram point is 1; of a ram point (limit - p3/p2)/(limit - 1)."""
+    from scipy.optimize import brentq
+
+    lean = ahv.engine_point(DUAL, mach=mach, altitude_km=altitude_km, phi=0.2)
+    st = stations(lean)
+    t2 = duct_t2(gas, st)
+    u2 = st["isolator_inlet"]["velocity_m_s"]
+    p2 = st["isolator_inlet"]["p_pa"]
+    gas.TPX = t2, p2, AIR
+    rho2, h2 = gas.density, gas.enthalpy_mass
+    g_flux, f_mom, h_tot = rho2 * u2, p2 + rho2 * u2**2, h2 + 0.5 * u2**2
+
+    def energy(u3):
+        gas.DPX = g_flux / u3, f_mom - g_flux * u3, AIR
+        return gas.enthalpy_mass + 0.5 * u3**2 - h_tot
+
+    u3 = brentq(energy, 0.05 * u2, 0.45 * u2, xtol=1e-12 * u2)
+    limit = (f_mom - g_flux * u3) / p2
+    assert lean["isolator_limit_pressure_ratio"] == pytest.approx(limit, rel=1e-6)
+    assert lean["mode"] == "scram" and lean["unstart_margin"] == 1.0
+    # The limit is the entry's: the same at any delta_T (the inlet does not see the burner).
+    rich = ahv.engine_point(DUAL, mach=mach, altitude_km=altitude_km, phi=1.0)
+    assert rich["isolator_limit_pressure_ratio"] == lean["isolator_limit_pressure_ratio"]
+    if rich["mode"] == "ram":
+        pi = rich["isolator_pressure_ratio"]
+        assert rich["unstart_margin"] == pytest.approx((limit - pi) / (limit - 1.0), rel=1e-6)

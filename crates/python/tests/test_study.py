@@ -172,3 +172,40 @@ def test_bad_study_files_name_the_field(tmp_path):
         ahv.study.run(study, out=tmp_path / "out")
     for field in ["study.designs", "parameter[0].path", "parameter[0].range"]:
         assert field in str(e.value)
+
+
+def test_engine_parameters_and_metrics_equal_the_cli(tmp_path):
+    """Engine parameters (`engine.*`, the optional isolator length included) are study
+    parameters, and the engine metrics (afterbody share at the trim, unstart margin and counts
+    over the engine database, fixed-delta_T thrust slopes) are columns, the same bytes from the
+    wheel and the CLI. A narrower burner (A4/A3 1.3) gives the afterbody a larger share."""
+    study = tmp_path / "engine.toml"
+    study.write_text(
+        '[study]\nbase = "paper"\nsampling = "grid"\nfidelity = "quick"\nchunk_designs = 2\n'
+        '[[parameter]]\npath = "engine.burner_area_ratio"\nvalues = [1.3, 2.0]\n'
+        '[[parameter]]\npath = "engine.isolator_length_m"\nvalues = [0.4]\n'
+        '[metrics]\ncruise = [[1788.2, 24.4]]\nmach = [6]\nthrust_phi = [0.25, 1.0]\n'
+    )
+    out = tmp_path / "py"
+    ahv.study.run(study, out=out)
+    lines = (out / "designs.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    rows = [dict(zip(header, line.split(","))) for line in lines[1:]]
+    assert [r["status"] for r in rows] == ["ok", "ok"]
+    for col in ["afterbody_share_1", "unstart_margin", "unstarted_points", "choked_points",
+                "thrust_mach_slope_n_phi_0p25_mach_5_6", "thrust_mach_slope_n_phi_1_mach_6_7",
+                "thrust_mach_slope_min_n", "thrust_rises_at_falling_rate"]:
+        assert col in header, col
+    narrow, wide = (float(r["afterbody_share_1"]) for r in rows)
+    assert 0.0 < wide < narrow < 1.0
+    assert all(-10.0 < float(r["unstart_margin"]) <= 1.0 for r in rows)
+    assert rows[1]["thrust_rises_at_falling_rate"] == "false"
+    smallest = min(float(rows[1][c]) for c in header if c.startswith("thrust_mach_slope_n_"))
+    assert float(rows[1]["thrust_mach_slope_min_n"]) == smallest
+    cli = tmp_path / "cli"
+    subprocess.run(
+        [os.environ["AHV_BIN"], "study", "--study", str(study), "--out", str(cli)],
+        check=True,
+        capture_output=True,
+    )
+    assert _files(cli) == _files(out)

@@ -179,6 +179,9 @@ pub struct DualModeOutput {
     /// Isolator pressure ratio p₃/p₂ the burner needs (1 in scram mode; `None` when no
     /// shock train can help, a constant-area burner).
     pub isolator_pressure_ratio: Option<f64>,
+    /// The isolator's limit p₃/p₂ ([`isolator_limit_pressure_ratio`] at this entry): the
+    /// normal-shock back-pressure above which the engine unstarts.
+    pub isolator_limit_pressure_ratio: Option<f64>,
     /// Isolator exit (core flow) = burner entry; `None` when unstarted.
     pub isolator_exit: Option<DuctState>,
     /// Burner exit; in ram mode the thermal throat (M₄ = 1).
@@ -312,6 +315,48 @@ impl Cell<'_> {
         CellExit::Supersonic(u, t, (self.k - j * u) / self.b)
     }
 
+    /// Subsonic exit of the cell: the root of G = H_t below the largest G (for b = A the
+    /// frozen sonic point), e.g. the end state of a normal shock. `None` when there is none
+    /// between T_MIN_K and the sonic point, or the line's temperatures leave T_MAX_K.
+    fn subsonic(&self, u_guess: f64) -> Option<(f64, f64, f64)> {
+        let (j, k) = (self.mdot, self.k);
+        let c = self.area / (self.b * j * self.r);
+        let disc = k * k - 4.0 * j * T_MIN_K / c;
+        if disc <= 0.0 {
+            return None;
+        }
+        let u_lo = 0.5 * (k - disc.sqrt()) / j; // T(u_lo) = T_MIN_K, the slow end
+        let u_peak = 0.5 * k / j;
+        let u_hi = 0.5 * (k + disc.sqrt()) / j;
+        if self.temp(u_peak) > T_MAX_K {
+            return None;
+        }
+        let x = self.x;
+        let dg = |u: f64| x.cp_j_kg_k(self.temp(u)) * self.dtemp(u) + u;
+        let g = |u: f64| x.h_j_kg(self.temp(u)) + 0.5 * u * u;
+        let u_max = newton_bracketed(
+            |u| {
+                let cp = x.cp_j_kg_k(self.temp(u));
+                (dg(u), 1.0 - 2.0 * cp * c * j)
+            },
+            u_peak,
+            u_hi,
+            0.5 * (u_peak + u_hi),
+            1e-13,
+        );
+        if g(u_max) < self.ht || g(u_lo) > self.ht {
+            return None;
+        }
+        let u = newton_bracketed(
+            |u| (g(u) - self.ht, dg(u)),
+            u_lo,
+            u_max,
+            u_guess.clamp(u_lo, u_max),
+            1e-14,
+        );
+        Some((u, self.temp(u), (k - j * u) / self.b))
+    }
+
     /// Sonic exit: h + γRT/2 = H_t (monotone in T). `None` outside the NASA-7 range.
     fn sonic(&self) -> Option<(f64, f64, f64)> {
         let x = self.x;
@@ -362,6 +407,64 @@ pub fn isolator_exit(
         gamma: air.gamma(t3),
         r_j_kg_k: air.gas_constant_j_kg_k(),
     })
+}
+
+/// The isolator's limit: the largest back-pressure ratio p₃/p₂ the constant-area isolator
+/// holds, where the mixed-out core of [`isolator_exit`] fills the duct again (A₃c = A₂): the
+/// normal shock of the thermally perfect air entering at (`u2_m_s`, `p2_pa`, `t2_k`) through
+/// `area2_m2` with `mdot_kg_s` (mass, stream thrust and total enthalpy conserved; Heiser &
+/// Pratt §6.3, the mixed-out end state of the shock train). A back-pressure above it pushes the
+/// shock train out of the isolator: [`UnstartReason::ShockTrainExceedsIsolator`]. Within 3e-3
+/// of the perfect-gas normal shock 1 + 2γ(M₂² − 1)/(γ + 1) for a cold entry (tested).
+///
+/// Found as the subsonic root of the constant-area control volume (the cell of the burner's
+/// march with no heat and no area change, T(u) = u(F₂ − ṁu)/(ṁR), h(T(u)) + u²/2 = H_t),
+/// bracketed below the sonic point, by safeguarded Newton to 1e-14 in u. `None` when the
+/// entry is not supersonic or the state leaves the NASA-7 range.
+pub fn isolator_limit_pressure_ratio(
+    mdot_kg_s: f64,
+    u2_m_s: f64,
+    p2_pa: f64,
+    t2_k: f64,
+    area2_m2: f64,
+) -> Option<f64> {
+    let air = Mixture::air();
+    let r = air.gas_constant_j_kg_k();
+    let g = air.gamma(t2_k);
+    let m2 = u2_m_s / (g * r * t2_k).sqrt();
+    if !(m2.is_finite() && m2 > 1.0 && mdot_kg_s > 0.0 && area2_m2 > 0.0 && p2_pa > 0.0) {
+        return None;
+    }
+    let f2 = mdot_kg_s * u2_m_s + p2_pa * area2_m2;
+    let cell = Cell {
+        x: &air,
+        r,
+        mdot: mdot_kg_s,
+        area: area2_m2,
+        b: area2_m2,
+        k: f2,
+        ht: air.h_j_kg(t2_k) + 0.5 * u2_m_s * u2_m_s,
+    };
+    // Start at the perfect-gas normal shock's velocity.
+    let guess = u2_m_s * ((g - 1.0) * m2 * m2 + 2.0) / ((g + 1.0) * m2 * m2);
+    let (u3, _, p3) = cell.subsonic(guess)?;
+    let ratio = p3 / p2_pa;
+    (ratio.is_finite() && u3 < u2_m_s && ratio > 1.0).then_some(ratio)
+}
+
+/// The unstart margin of an operating point: the fraction of the isolator's pressure rise
+/// still unused, (Π_max − Π)/(Π_max − 1) with Π = p₃/p₂ the shock train's pressure ratio and
+/// Π_max = [`isolator_limit_pressure_ratio`]. 1 with no shock train (scram mode, Π = 1), 0 at
+/// the limit, negative beyond it (the engine unstarted by its shock train). `None` without
+/// both ratios, or when Π_max ≤ 1.
+pub fn unstart_margin(pressure_ratio: Option<f64>, limit: Option<f64>) -> Option<f64> {
+    match (pressure_ratio, limit) {
+        (Some(pi), Some(max)) if max > 1.0 => {
+            let m = (max - pi) / (max - 1.0);
+            m.is_finite().then_some(m)
+        }
+        _ => None,
+    }
 }
 
 /// An exit state (u \[m/s\], T \[K\], p \[Pa\]).
@@ -518,6 +621,7 @@ pub fn dual_mode_duct(inp: &DualModeInput) -> ahv_gas::Result<DualModeOutput> {
         gamma: air.gamma(t2),
         r_j_kg_k: r_air,
     };
+    let limit = isolator_limit_pressure_ratio(mdot_a, u2, p2, t2, a2);
     let complete = complete_products(inp.phi, inp.eta_c);
     let reactants = Mixture::h2_air(inp.phi)?;
     let ht4 = (ht_air + f * h_fuel) / (1.0 + f);
@@ -614,6 +718,7 @@ pub fn dual_mode_duct(inp: &DualModeInput) -> ahv_gas::Result<DualModeOutput> {
                 unstart_reason: None,
                 fuel_air_ratio: f,
                 isolator_pressure_ratio: Some(1.0),
+                isolator_limit_pressure_ratio: limit,
                 isolator_exit: Some(entry),
                 burner_exit: state4(&x, u4, t4, p4),
                 mass_flow_exit_kg_s: mdot4,
@@ -631,6 +736,7 @@ pub fn dual_mode_duct(inp: &DualModeInput) -> ahv_gas::Result<DualModeOutput> {
             unstart_reason: reason,
             fuel_air_ratio: f,
             isolator_pressure_ratio: ratio,
+            isolator_limit_pressure_ratio: limit,
             isolator_exit: iso,
             burner_exit: exit4,
             mass_flow_exit_kg_s: mdot4,

@@ -201,6 +201,15 @@ pub struct EnginePoint {
     /// the back-pressure the thermally choked burner needs in ram mode, also when that exceeds
     /// what the isolator holds); `None` for the other levels.
     pub isolator_pressure_ratio: Option<f64>,
+    /// Dual mode: the isolator's limit p3/p2, the normal-shock back-pressure of the isolator
+    /// entry above which the shock train leaves the isolator
+    /// ([`crate::dualmode::isolator_limit_pressure_ratio`]); `None` for the other levels.
+    pub isolator_limit_pressure_ratio: Option<f64>,
+    /// Dual mode: the unused fraction of the isolator's pressure rise,
+    /// (limit − p3/p2)/(limit − 1) ([`crate::dualmode::unstart_margin`]): 1 in scram mode, 0 at
+    /// the limit, negative when the shock train has left the isolator (status `unstarted`,
+    /// `shock_train_exceeds_isolator`); `None` at other statuses and for the other levels.
+    pub unstart_margin: Option<f64>,
     /// Stations in flow order (as far as the flow gets).
     pub stations: Vec<Station>,
     /// Free-stream dynamic pressure ½ρ∞V∞² \[Pa\] (full Mach, the coefficients' normaliser).
@@ -262,6 +271,8 @@ impl EnginePoint {
             mode: None,
             unstart_reason: None,
             isolator_pressure_ratio: None,
+            isolator_limit_pressure_ratio: None,
+            unstart_margin: None,
             stations,
             dynamic_pressure_pa: q,
             engine_mach,
@@ -371,6 +382,18 @@ impl Engine {
     /// Internal-nozzle area ratio A_e/A_3 in use.
     pub fn nozzle_area_ratio(&self) -> f64 {
         self.nozzle_area_ratio
+    }
+
+    /// Combustor (duct) length in use \[m\]: `combustor_length_m`, or the ramp-2 end to
+    /// x_nozzle.
+    pub fn combustor_length_m(&self) -> f64 {
+        self.combustor_length_m
+    }
+
+    /// Dual-mode isolator length in use \[m\]: `isolator_length_m`, or a third of the duct.
+    /// It places the stations only (the duct model is length-independent, `crate::dualmode`).
+    pub fn isolator_length_m(&self) -> f64 {
+        self.isolator_length_m
     }
 
     /// Whether the engine runs at `state` (status `ok`).
@@ -589,6 +612,16 @@ impl Engine {
                 return Ok(out);
             };
             out.isolator_pressure_ratio = d.isolator_pressure_ratio;
+            out.isolator_limit_pressure_ratio = d.isolator_limit_pressure_ratio;
+            // A margin where the isolator decides: the engine runs, or its shock train left.
+            if d.mode.is_some()
+                || d.unstart_reason == Some(UnstartReason::ShockTrainExceedsIsolator)
+            {
+                out.unstart_margin = crate::dualmode::unstart_margin(
+                    d.isolator_pressure_ratio,
+                    d.isolator_limit_pressure_ratio,
+                );
+            }
             let e = d.burner_exit;
             let exit_station = Station::with_gas(
                 "combustor_exit",

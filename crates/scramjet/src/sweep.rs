@@ -111,6 +111,8 @@ pub struct SweepRow {
     pub phi_choke: Option<f64>,
     /// Combustion mode (`None` unless the status is `ok`).
     pub mode: Option<EngineMode>,
+    /// Unstart margin of the dual-mode isolator ([`EnginePoint::unstart_margin`]).
+    pub unstart_margin: Option<f64>,
 }
 
 impl SweepRow {
@@ -133,6 +135,7 @@ impl SweepRow {
             dynamic_pressure_pa: p.dynamic_pressure_pa,
             phi_choke: p.phi_choke,
             mode: p.mode,
+            unstart_margin: p.unstart_margin,
         }
     }
 }

@@ -7,7 +7,8 @@ use ahv_gas::equilibrium::rayleigh_h2_air;
 use ahv_gas::isentropic::{Branch, area_ratio, mach_from_area_ratio, p0_over_p, t0_over_t};
 use ahv_gas::thermo::Mixture;
 use ahv_scramjet::dualmode::{
-    BurnerChemistry, DualModeInput, dual_mode_duct, isolator_exit, stoichiometric_fuel_air_ratio,
+    BurnerChemistry, DualModeInput, dual_mode_duct, isolator_exit, isolator_limit_pressure_ratio,
+    stoichiometric_fuel_air_ratio, unstart_margin,
 };
 use ahv_scramjet::*;
 use approx::assert_relative_eq;
@@ -268,6 +269,78 @@ fn isolator_holds_up_to_the_normal_shock() {
 }
 
 #[test]
+fn the_isolator_limit_is_the_normal_shock() {
+    // The limit is where the core fills the duct again: 1e-9 on the area at the root, and
+    // within 3e-3 of the perfect-gas normal shock of a cold entry (M 2, 220 K: 4.5 p2), as
+    // `isolator_holds_up_to_the_normal_shock` finds by hand.
+    let (m2, t2, p2) = (2.0, 220.0, 1e4);
+    let r_air = Mixture::air().gas_constant_j_kg_k();
+    let u2 = m2 * (1.4 * r_air * t2).sqrt();
+    let mdot = p2 / (r_air * t2) * u2;
+    let limit = isolator_limit_pressure_ratio(mdot, u2, p2, t2, 1.0).unwrap();
+    assert_relative_eq!(limit, 4.5, max_relative = 3e-3);
+    let at = isolator_exit(mdot, u2, p2, t2, 1.0, limit * p2).unwrap();
+    assert_relative_eq!(at.area_m2, 1.0, max_relative = 1e-9);
+    // The Table 1 entry at Mach 6 / 30 km (M 4.7563): the perfect-gas normal shock is 26.22;
+    // c_p(T) of the hot post-shock air lowers it (the test allows 3 %).
+    let inp = engine_entry(0.5, 40);
+    let t = duct_t2(&inp);
+    let hot = isolator_limit_pressure_ratio(inp.air_mass_flow_kg_s, inp.u2_m_s, inp.p2_pa, t, 1.0)
+        .unwrap();
+    let ns = ahv_gas::normal_shock::normal_shock(4.7563, 1.4)
+        .unwrap()
+        .p2_p1;
+    assert_relative_eq!(hot, ns, max_relative = 3e-2);
+    // No limit for a subsonic entry.
+    let sub = 0.8 * (1.4 * r_air * t2).sqrt();
+    assert_eq!(
+        isolator_limit_pressure_ratio(p2 / (r_air * t2) * sub, sub, p2, t2, 1.0),
+        None
+    );
+    // The margin: 1 without a shock train, 0 at the limit, negative beyond, none without both.
+    assert_eq!(unstart_margin(Some(1.0), Some(limit)), Some(1.0));
+    assert_relative_eq!(unstart_margin(Some(limit), Some(limit)).unwrap(), 0.0);
+    assert!(unstart_margin(Some(1.1 * limit), Some(limit)).unwrap() < 0.0);
+    assert_eq!(unstart_margin(None, Some(limit)), None);
+    assert_eq!(unstart_margin(Some(2.0), None), None);
+}
+
+#[test]
+fn the_margin_falls_with_the_shock_train_and_its_sign_is_the_unstart() {
+    // Along δT at the Mach 6 / 30 km entry with a narrow burner (A4/A2 1.1, which unstarts
+    // first): the duct's own limit in every output, margin 1 in scram, in [0, 1) in ram and
+    // falling with δT, negative exactly when the shock train leaves the isolator.
+    let mut last = f64::INFINITY;
+    let (mut ram, mut unstarted) = (0, 0);
+    for k in 1..=20 {
+        let phi = 0.05 * k as f64;
+        let d = dual_mode_duct(&DualModeInput {
+            burner_area_ratio: 1.1,
+            ..engine_entry(phi, 40)
+        })
+        .unwrap();
+        let limit = d.isolator_limit_pressure_ratio.unwrap();
+        let m = unstart_margin(d.isolator_pressure_ratio, Some(limit));
+        match (d.mode, d.unstart_reason) {
+            (Some(EngineMode::Scram), _) => assert_eq!(m, Some(1.0), "{phi}"),
+            (Some(EngineMode::Ram), _) => {
+                ram += 1;
+                let m = m.unwrap();
+                assert!((0.0..1.0).contains(&m), "{phi}: {m}");
+                assert!(m < last, "{phi}: {m} after {last}");
+                last = m;
+            }
+            (None, Some(UnstartReason::ShockTrainExceedsIsolator)) => {
+                unstarted += 1;
+                assert!(m.unwrap() < 0.0, "{phi}: {m:?}");
+            }
+            other => panic!("{phi}: {other:?}"),
+        }
+    }
+    assert!(ram > 0 && unstarted > 0, "ram {ram}, unstarted {unstarted}");
+}
+
+#[test]
 fn ram_mode_has_a_thermal_throat_and_an_isolator_shock_train() {
     // φ 1 chokes the supersonic burner at the Mach 6 / 30 km entry; the burner runs ram.
     let inp = engine_entry(1.0, 40);
@@ -389,6 +462,14 @@ fn engine_point_reports_mode_stations_and_closes_the_balance() {
         );
         assert!(p.thrust_n.unwrap() > 0.0);
         assert!(p.afterbody_share.is_some());
+        // The isolator's margin: 1 in scram mode, inside (0, 1) with the ram shock train.
+        let m = p.unstart_margin.unwrap();
+        if mode == EngineMode::Scram {
+            assert_eq!(m, 1.0);
+        } else {
+            assert!(m > 0.0 && m < 1.0, "{m}");
+        }
+        assert!(p.isolator_limit_pressure_ratio.unwrap() > p.isolator_pressure_ratio.unwrap());
         // Serialized words.
         let json = serde_json::to_value(&p).unwrap();
         assert_eq!(json["mode"], mode.as_str());
@@ -440,8 +521,11 @@ fn constant_area_dual_mode_unstarts_with_its_reason() {
     );
     assert_eq!(p.mode, None);
     assert!(p.thrust_n.is_none());
+    // No shock train can carry a constant-area burner: no margin (the status says why).
+    assert_eq!(p.unstart_margin, None);
     let json = serde_json::to_value(&p).unwrap();
     assert_eq!(json["unstart_reason"], "constant_area_burner_choked");
+    assert!(json["unstart_margin"].is_null());
 }
 
 #[test]

@@ -350,6 +350,17 @@ fn dual_mode_point_and_sweep_report_the_mode() {
     let scram = point("0.2");
     assert_eq!(scram["mode"], "scram");
     assert_eq!(scram["isolator_pressure_ratio"], 1.0);
+    // The isolator's limit and the margin to it: 1 without a shock train, (limit − p3/p2) /
+    // (limit − 1) in ram.
+    assert_eq!(scram["unstart_margin"], 1.0);
+    let limit = ram["isolator_limit_pressure_ratio"].as_f64().unwrap();
+    let pi = ram["isolator_pressure_ratio"].as_f64().unwrap();
+    assert!(limit > pi, "{limit} vs {pi}");
+    let margin = ram["unstart_margin"].as_f64().unwrap();
+    assert!(
+        (margin - (limit - pi) / (limit - 1.0)).abs() <= 1e-12,
+        "{margin}"
+    );
     // The sweep CSV ends with the `mode` column; the perfect-gas level's choked rows leave it
     // empty.
     let out_csv = dir.path().join("d.csv");

@@ -74,6 +74,13 @@ fn study_runs_resumes_and_is_thread_independent() {
         "volume_m3",
         "wetted_area_m2",
         "corridor_area_m_s_km",
+        "afterbody_share_1",
+        "unstart_margin",
+        "unstarted_points",
+        "choked_points",
+        "thrust_mach_slope_n_phi_0p1_mach_5_6",
+        "thrust_mach_slope_n_phi_1_mach_6_7",
+        "thrust_rises_at_falling_rate",
     ] {
         assert!(header.contains(&col), "column {col} in {header:?}");
     }
@@ -93,6 +100,27 @@ fn study_runs_resumes_and_is_thread_independent() {
     assert!(col(base, "short_period_pole_1").parse::<f64>().unwrap() > 0.0);
     assert!(col(base, "dcn_dbeta_per_deg").parse::<f64>().unwrap() > 0.0);
     assert!(col(base, "isp_s_1").parse::<f64>().unwrap() > 0.0);
+    // The engine metrics of today's engine (issue 27): the afterbody gives a fifth of the
+    // thrust at the trim, no row of the quick Table 3 grid unstarts, and T_c does not rise at a
+    // falling rate at every δT (it falls with Mach at δT 1: a negative slope).
+    let share = col(base, "afterbody_share_1").parse::<f64>().unwrap();
+    assert!(share > 0.1 && share < 0.35, "afterbody share {share}");
+    assert_eq!(col(base, "unstarted_points"), "0");
+    let margin = col(base, "unstart_margin").parse::<f64>().unwrap();
+    assert!(margin > 0.0 && margin <= 1.0, "{margin}");
+    assert!(
+        col(base, "thrust_mach_slope_n_phi_0p1_mach_5_6")
+            .parse::<f64>()
+            .unwrap()
+            > 0.0
+    );
+    assert!(
+        col(base, "thrust_mach_slope_n_phi_1_mach_6_7")
+            .parse::<f64>()
+            .unwrap()
+            < 0.0
+    );
+    assert_eq!(col(base, "thrust_rises_at_falling_rate"), "false");
     // A longer span adds wetted area.
     let wet = |row: &str| col(row, "wetted_area_m2").parse::<f64>().unwrap();
     assert!(wet(lines[2]) > wet(base));
