@@ -796,6 +796,72 @@ thrust_phi = [0.1, 0.5]
         assert!(smallest < 0.0);
     }
 
+    /// The committed engine design study (`docs/studies/engine_design.toml`, issue 27) parses
+    /// to its 864 designs with today's engine among them, and its finding holds on the quick
+    /// grids (`docs/engine-design.md`): the conclusion-1 design (A4/A3 1.7, A_e/A_3 1, A2/A1 0.6)
+    /// gives the afterbody 60–80 % at every Table 6 trim without unstart but T_c falls with
+    /// Mach; the conclusion-3 design (A4/A3 5, A_e/A_3 1.1, A2/A1 0.8) has T_c rising at a
+    /// falling rate at every δT without unstart but the afterbody gives under 15 %; the isolator
+    /// length changes nothing.
+    #[test]
+    fn the_engine_design_study_and_its_finding() {
+        let text = include_str!("../../docs/studies/engine_design.toml");
+        let no_file = |_: &str| Err(std::io::ErrorKind::NotFound.into());
+        let s = Study::from_toml_str(text, &no_file).unwrap();
+        assert_eq!(s.design_count(), 864);
+        let names: Vec<&str> = s.parameters.iter().map(|p| p.path.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "engine.burner_area_ratio",
+                "engine.nozzle_area_ratio",
+                "vehicle.delta_outernozzle_deg",
+                "engine.diffuser_area_ratio",
+                "engine.heat_release_shape",
+                "engine.isolator_length_m"
+            ]
+        );
+        // Today's engine is a design (the isolator length aside): the base's own values.
+        let base = s.base_values();
+        assert!(
+            s.designs.iter().any(|d| d[..5] == base[..5]),
+            "{base:?} not a design"
+        );
+        let quick = Study::from_toml_str(
+            &text.replace("fidelity = \"standard\"", "fidelity = \"quick\""),
+            &no_file,
+        )
+        .unwrap();
+        let metrics = |v: [f64; 6]| {
+            let d = quick.evaluate(0, &v);
+            assert_eq!(d.status, DesignStatus::Ok, "{v:?}: {:?}", d.error);
+            d.metrics.unwrap()
+        };
+        let shares = |m: &DesignMetrics| -> Vec<f64> {
+            m.cruise
+                .iter()
+                .map(|c| c.afterbody_share.unwrap())
+                .collect()
+        };
+        let c1 = metrics([1.7, 1.0, 11.0, 0.6, 1.0, 0.3]);
+        assert!(
+            shares(&c1).iter().all(|x| (0.6..=0.8).contains(x)),
+            "{:?}",
+            shares(&c1)
+        );
+        let g = c1.engine_grid.as_ref().unwrap();
+        assert_eq!(g.unstarted_points, 0);
+        assert!(g.unstart_margin.unwrap() > 0.1, "{g:?}");
+        assert_eq!(c1.thrust_rises_at_falling_rate, Some(false));
+        assert!(c1.thrust_mach_slope_min_n().unwrap() < -500.0);
+        let c3 = metrics([5.0, 1.1, 11.0, 0.8, 1.0, 0.3]);
+        assert_eq!(c3.thrust_rises_at_falling_rate, Some(true));
+        assert_eq!(c3.engine_grid.as_ref().unwrap().unstarted_points, 0);
+        assert!(shares(&c3).iter().all(|x| *x < 0.15), "{:?}", shares(&c3));
+        // The isolator length places stations only: the same metrics, bit for bit.
+        assert_eq!(metrics([1.7, 1.0, 11.0, 0.6, 1.0, 0.6]), c1);
+    }
+
     #[test]
     fn the_status_words_are_the_contracts() {
         assert_eq!(
