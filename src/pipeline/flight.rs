@@ -92,8 +92,10 @@ impl FlightModel {
         self.trim_with(point, &TrimOptions::default())
     }
 
-    /// The trim a step starts from; an error of `step` when there is no equilibrium.
-    fn start(&self, point: FlightPoint, step: Step) -> Result<TrimResult> {
+    /// The level trim a step starts from (linearization, simulation); an error of `step`
+    /// ([`Cause::NoTrim`], not bad input) when there is no equilibrium. The front ends' one
+    /// "no equilibrium to start from".
+    pub fn start(&self, point: FlightPoint, step: Step) -> Result<TrimResult> {
         let t = self.trim(point).map_err(|e| Error { step, ..e })?;
         if t.state.is_none() || t.controls.is_none() {
             return Err(Error {

@@ -11,7 +11,7 @@ use ahv::error::dynamics_error as dyn_err;
 use ahv::fit::AnyModel;
 use ahv::montecarlo::Dispersion;
 use ahv::outputs::dynamics::{corridor_csv, corridor_svg, simulate_to_files};
-use ahv::pipeline::{Control, FlightModel};
+use ahv::pipeline::{Control, FlightModel, FlightPoint, Step};
 use ahv::request::dynamics::{
     self as request, CorridorLimits, DEFAULT_DT_S, DEFAULT_HEATING_MAX_W_M2, DEFAULT_Q_MAX_PA,
     DEFAULT_RAMP_S, DEFAULT_RATE_HZ, DEFAULT_SEED, DEFAULT_STEP_TIME_S, HeatingKind,
@@ -338,22 +338,26 @@ pub(crate) struct LinearizeArgs {
     json: bool,
 }
 
-fn trimmed(model: &AnyModel, veh: &Vehicle6Dof, v: f64, h_km: f64) -> Result<TrimResult> {
-    let t = trim(veh, model, v, h_km * 1000.0, &TrimOptions::default()).map_err(dyn_err)?;
-    if t.state.is_none() {
-        anyhow::bail!(
-            "no equilibrium to start from at {v} m/s, {h_km} km: trim status {}",
-            t.status.as_str()
-        );
-    }
-    Ok(t)
+/// The level trim a command starts from (the pipeline's check: no equilibrium is exit 1).
+fn trimmed(flight: &FlightModel, v: f64, h_km: f64, step: Step) -> Result<TrimResult> {
+    let point = FlightPoint {
+        speed_m_s: v,
+        altitude_km: h_km,
+    };
+    flight
+        .start(point, step)
+        .map_err(crate::util::pipeline_error)
 }
-
 pub(crate) fn run_linearize(a: LinearizeArgs) -> Result<()> {
-    let (model, veh) = load(&a.vehicle)?;
-    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
+    let (model, vehicle) = load(&a.vehicle)?;
+    let flight = FlightModel {
+        model,
+        vehicle,
+        engine: None,
+    };
+    let t = trimmed(&flight, a.speed_m_s, a.altitude_km, Step::Linearization)?;
     let (x0, u0) = (t.state.unwrap_or_default(), t.controls.unwrap_or_default());
-    let lin = linearize(&veh, &model, &x0, &u0).map_err(dyn_err)?;
+    let lin = linearize(&flight.vehicle, &flight.model, &x0, &u0).map_err(dyn_err)?;
     crate::util::warn(&t.outside_validity);
     if a.json {
         print_json(&to_json(&lin.report(&t))?)
@@ -560,14 +564,14 @@ pub(crate) fn run_simulate(a: SimulateArgs) -> Result<()> {
     }
     // Every option is checked before a file is opened: a failed run leaves none.
     req.validate()?;
-    let t = trimmed(&model, &veh, a.speed_m_s, a.altitude_km)?;
-    let opts = req.sim_options();
-    let control = req.control()?.unwrap_or(Control::Lqr);
     let flight = FlightModel {
         model,
         vehicle: veh,
         engine: None,
     };
+    let t = trimmed(&flight, a.speed_m_s, a.altitude_km, Step::Simulation)?;
+    let opts = req.sim_options();
+    let control = req.control()?.unwrap_or(Control::Lqr);
     // The Monte Carlo runs first: when it fails, no log of the nominal run is left either.
     let mc = match req.monte_carlo_options()? {
         None => None,

@@ -15,7 +15,7 @@ use ahv::dynamics::eom::{Controls, State, Vehicle6Dof};
 use ahv::dynamics::linearize::linearize as lin;
 use ahv::dynamics::mcap_log::{STATE_KEYS, kinematic_values, state_values};
 use ahv::dynamics::simulate::{InputShape, Sample};
-use ahv::dynamics::trim::{TrimOptions, TrimResult, trim as trim_point};
+use ahv::dynamics::trim::{TrimOptions, trim as trim_point};
 use ahv::fit::AnyModel;
 use ahv::montecarlo::Dispersion;
 use ahv::outputs::dynamics::{Pilot, simulate_logged};
@@ -93,34 +93,6 @@ fn load(
 
 fn to_py<T: serde::Serialize>(py: Python<'_>, report: &T) -> PyResult<Py<PyAny>> {
     Ok(report_to_py(py, report)?.into_any().unbind())
-}
-
-/// The level, wings-level trim with the default options at `speed_m_s`, `altitude_km`.
-fn trim_at(
-    veh: &Vehicle6Dof,
-    m: &AnyModel,
-    speed_m_s: f64,
-    altitude_km: f64,
-) -> ahv::dynamics::Result<TrimResult> {
-    trim_point(
-        veh,
-        m,
-        speed_m_s,
-        altitude_km * 1000.0,
-        &TrimOptions::default(),
-    )
-}
-
-/// [`trim_at`] with the GIL released, errors mapped to Python exceptions.
-fn level_trim(
-    py: Python<'_>,
-    veh: &Vehicle6Dof,
-    m: &AnyModel,
-    speed_m_s: f64,
-    altitude_km: f64,
-) -> PyResult<TrimResult> {
-    py.detach(|| trim_at(veh, m, speed_m_s, altitude_km))
-        .map_err(dynamics_error)
 }
 
 /// US Standard Atmosphere 1976 at a geometric altitude.
@@ -416,21 +388,22 @@ fn linearize(
     allow_nonphysical_inertia: bool,
 ) -> PyResult<Py<PyAny>> {
     let (m, veh) = load(model, ixz_kg_m2, allow_nonphysical_inertia)?;
-    let (t, l) = py
-        .detach(|| -> ahv::dynamics::Result<_> {
-            let t = trim_at(&veh, &m, speed_m_s, altitude_km)?;
-            match (t.state, t.controls) {
-                (Some(x), Some(u)) => Ok((t.clone(), Some(lin(&veh, &m, &x, &u)?))),
-                _ => Ok((t, None)),
-            }
-        })
-        .map_err(dynamics_error)?;
-    let Some(l) = l else {
-        return Err(AhvError::new_err(format!(
-            "no equilibrium to linearize about: trim status {}",
-            t.status.as_str()
-        )));
+    let flight = ahv::pipeline::FlightModel {
+        model: m,
+        vehicle: veh,
+        engine: None,
     };
+    let point = ahv::pipeline::FlightPoint {
+        speed_m_s,
+        altitude_km,
+    };
+    let t = py
+        .detach(|| flight.start(point, ahv::pipeline::Step::Linearization))
+        .map_err(crate::errors::pipeline_error)?;
+    let (x, u) = (t.state.unwrap_or_default(), t.controls.unwrap_or_default());
+    let l = py
+        .detach(|| lin(&flight.vehicle, &flight.model, &x, &u))
+        .map_err(dynamics_error)?;
     to_py(py, &l.report(&t))
 }
 
@@ -637,18 +610,19 @@ fn simulate(
     req.validate().map_err(input)?;
     let control = req.control().map_err(input)?;
     let (m, veh) = load(model, None, false)?;
-    let t = level_trim(py, &veh, &m, speed_m_s, altitude_km)?;
-    let (Some(_), Some(u0)) = (t.state, t.controls) else {
-        return Err(AhvError::new_err(format!(
-            "no equilibrium to start from: trim status {}",
-            t.status.as_str()
-        )));
-    };
     let flight = ahv::pipeline::FlightModel {
         model: m,
         vehicle: veh,
         engine: None,
     };
+    let point = ahv::pipeline::FlightPoint {
+        speed_m_s,
+        altitude_km,
+    };
+    let t = py
+        .detach(|| flight.start(point, ahv::pipeline::Step::Simulation))
+        .map_err(crate::errors::pipeline_error)?;
+    let u0 = t.controls.unwrap_or_default();
     let opts = req.sim_options();
     let py_err: Mutex<Option<PyErr>> = Mutex::new(None);
     let mut rows: Vec<[f64; 30]> = Vec::new();

@@ -275,3 +275,22 @@ def test_one_simulation_driver(model_path, tmp_path, extra, kw):
         for m in meta.values():
             m.pop("model", None)
     assert ma == mb
+
+
+def test_no_start_trim_same_message(model_path, tmp_path):
+    """A point without an equilibrium stops linearize and simulate with the pipeline's one
+    message (a failure: exit code 1, `ahv.AhvError`), from both front ends."""
+    where = ["--model", model_path, "--speed-m-s", "1000", "--altitude-km", "34"]
+    for cmd, call, extra in [
+        ("linearize", lambda: ahv._ahv.linearize(model_path, speed_m_s=1000.0, altitude_km=34.0), []),
+        ("simulate", lambda: ahv._ahv.simulate(model_path, speed_m_s=1000.0, altitude_km=34.0, duration_s=1.0),
+         ["--duration-s", "1", "--out", str(tmp_path / "s.mcap")]),
+    ]:
+        out = run_ahv(cmd, *where, *extra, check=False)
+        assert out.returncode == 1, out.stderr
+        a = [line for line in out.stderr.splitlines() if line.startswith("error: ")][-1][len("error: "):]
+        with pytest.raises(ahv.AhvError) as e:
+            call()
+        assert not isinstance(e.value, ahv.InputError)
+        assert str(e.value) == a and "no equilibrium to start from at 1000 m/s, 34 km" in a, (a, str(e.value))
+    assert not list(tmp_path.iterdir())
