@@ -479,6 +479,36 @@ mod tests {
             let (rp, rq) = (vp[name].re_percent.unwrap(), vq[name].re_percent.unwrap());
             assert!(rq <= rp, "{name}: searched {rq} % > paper structure {rp} %");
         }
+        // The drag is fitted for its relative error: on the held-out points the RMS relative
+        // error is smaller than that of the same terms fitted with uniform weights.
+        let mut uniform = s.set.clone();
+        for f in &mut uniform.fit {
+            f.weight = ahv_fit::fitset::FitWeight::Uniform;
+        }
+        let u = crate::pipeline::fit_databases(&a, &e, &uniform, VehicleData::paper(43.0), &opts)
+            .unwrap();
+        let col = |n: &str| vs.aero.column(n).unwrap();
+        let rms_relative = |m: &ahv_fit::Model| {
+            let y = col("c_drag");
+            let sum: f64 = (0..y.len())
+                .map(|r| {
+                    let x = ahv_fit::ModelInputs {
+                        mach: col("mach")[r],
+                        alpha_deg: col("alpha_deg")[r],
+                        beta_deg: col("beta_deg")[r],
+                        de1_deg: col("de1_deg")[r],
+                        de2_deg: col("de2_deg")[r],
+                        dr_deg: col("dr_deg")[r],
+                        altitude_km: 30.0,
+                        phi: 0.0,
+                    };
+                    ((m.eval(&x).c_drag_a - y[r]) / y[r]).powi(2)
+                })
+                .sum();
+            (sum / y.len() as f64).sqrt()
+        };
+        let (rw, ru) = (rms_relative(&s.fits.model), rms_relative(&u.model));
+        assert!(rw < ru, "relative {rw} >= uniform {ru}");
         let m = &s.fits.model;
         let x = ahv_fit::ModelInputs {
             mach: 6.3,

@@ -205,10 +205,12 @@ fn render_report(x: &PaperReport) -> String {
     let _ = writeln!(
         w,
         "\n### Searched structures against the paper's\n\nThe structure search of `ahv fit \
-         --search` (orthogonal matching pursuit over a symmetric library, at most 12 terms, \
-         grouped 5-fold cross-validation; [fits_searched.toml](fits_searched.toml), \
-         [model_searched.json](model_searched.json), [fit_searched.md](fit_searched.md)) beside \
-         the structures above (these with the extended set's terms).\n\n{}",
+         --search` (orthogonal matching pursuit over a symmetric library, at most {} terms, \
+         grouped 5-fold cross-validation, the drag fitted for its relative error; \
+         [fits_searched.toml](fits_searched.toml), [model_searched.json](model_searched.json), \
+         [fit_searched.md](fit_searched.md)) beside the structures above (these with the \
+         extended set's terms).\n\n{}",
+        crate::fit::search::DEFAULT_MAX_TERMS,
         x.comparison
     );
 

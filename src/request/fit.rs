@@ -18,8 +18,8 @@ use std::path::Path;
 
 /// Folds of the cross-validation (`cv_re_percent`, and the search's grouped folds).
 pub const DEFAULT_FOLDS: usize = 5;
-/// Most terms per coefficient of the structure search.
-pub const DEFAULT_MAX_TERMS: usize = 12;
+/// Most terms per coefficient of the structure search (`--max-terms`).
+pub use ahv_fit::search::DEFAULT_MAX_TERMS;
 /// Total degree of the search library's products.
 pub const DEFAULT_DEGREE: u32 = 3;
 

@@ -4,7 +4,7 @@
 
 pub use crate::columns::Table;
 use crate::error::{Error, Result};
-pub use crate::fitsfile::{BUILTIN_FITS_TOML, EXTENDED_FITS_TOML, FitSet, FitSpec, TableKind};
+pub use crate::fitsfile::{BUILTIN_FITS_TOML, EXTENDED_FITS_TOML, FitSet, FitSpec, FitWeight, TableKind};
 use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
 use crate::model::{
     COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, VARIABLES, Validity, VehicleData,
@@ -184,6 +184,21 @@ fn fit_spec(
             format!("a column of the {which} table"),
         )
     })?;
+    let weighted;
+    let opts = match spec.weight.row_weights(&format!("fit {name}"), y)? {
+        None => opts,
+        Some(mut w) => {
+            if let Some(base) = &opts.weights {
+                crate::lstsq::check_vec("weights", base, w.len())?;
+                w.iter_mut().zip(base).for_each(|(w, b)| *w *= b);
+            }
+            weighted = FitOptions {
+                weights: Some(w),
+                ..opts.clone()
+            };
+            &weighted
+        }
+    };
     let result = least_squares(&design, y, opts)?;
     let mut cm = CoefficientModel::new(
         spec.terms.clone(),
@@ -381,6 +396,66 @@ mod tests {
     use super::*;
     use crate::model::ModelInputs;
     use crate::paper::Readings;
+
+    /// `weight = "relative"` is the weighted least squares with row weights 1/y² (the same
+    /// coefficients as explicit weights, to rounding), which fits the relative error better
+    /// than the uniform fit; RE stays the unweighted Eq. 1. A target of 0 is an error naming
+    /// the row.
+    #[test]
+    fn relative_weight_is_least_squares_of_the_relative_error() {
+        let mach: Vec<f64> = (0..40).map(|k| 5.0 + 0.05 * k as f64).collect();
+        let y: Vec<f64> = mach.iter().map(|m| (0.8 * m).exp() * 1e-3).collect();
+        let table = Table::new(BTreeMap::from([
+            ("mach".to_string(), mach.clone()),
+            ("c_drag".to_string(), y.clone()),
+        ]))
+        .unwrap();
+        let spec = |weight| FitSpec {
+            name: "c_drag_a".into(),
+            equation: String::new(),
+            table: TableKind::Aero,
+            target: "c_drag".into(),
+            terms: vec!["1".into(), "mach".into()],
+            weight,
+        };
+        let empty = Table::default();
+        let opts = FitOptions::default();
+        let (rel, out) = fit_spec(&spec(FitWeight::Relative), &table, &empty, &opts).unwrap();
+        let explicit = FitOptions {
+            weights: Some(y.iter().map(|v| 1.0 / (v * v)).collect()),
+            ..FitOptions::default()
+        };
+        let (by_hand, _) = fit_spec(&spec(FitWeight::Uniform), &table, &empty, &explicit).unwrap();
+        let (plain, _) = fit_spec(&spec(FitWeight::Uniform), &table, &empty, &opts).unwrap();
+        for (a, b) in rel.values.iter().zip(&by_hand.values) {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} {b}");
+        }
+        let worst = |c: &[f64]| {
+            mach.iter()
+                .zip(&y)
+                .map(|(m, y)| ((c[0] + c[1] * m - y) / y).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!(worst(&rel.values) < worst(&plain.values));
+        // RE is still Eq. 1, unweighted.
+        let fitted: Vec<f64> = mach
+            .iter()
+            .map(|m| rel.values[0] + rel.values[1] * m)
+            .collect();
+        let re = crate::lstsq::relative_error_percent(&y, &fitted).unwrap();
+        assert!((out.result.stats.re_percent.unwrap() - re).abs() < 1e-9);
+        let mut zero = y.clone();
+        zero[7] = 0.0;
+        let table = Table::new(BTreeMap::from([
+            ("mach".to_string(), mach.clone()),
+            ("c_drag".to_string(), zero),
+        ]))
+        .unwrap();
+        let err = fit_spec(&spec(FitWeight::Relative), &table, &empty, &opts)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("fit c_drag_a (weight \"relative\"), row 8"), "{err}");
+    }
 
     #[test]
     fn builtin_set_has_the_paper_structures() {

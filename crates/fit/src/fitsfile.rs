@@ -41,6 +41,59 @@ pub struct FitSpec {
     pub target: String,
     /// Terms over [`VARIABLES`].
     pub terms: Vec<String>,
+    /// Row weights of the least squares (`weight = "relative"`; default `"uniform"`).
+    #[serde(default)]
+    pub weight: FitWeight,
+}
+
+/// Row weights of one fit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FitWeight {
+    /// Every row weighs 1: least squares of the absolute error (the paper's fits).
+    #[default]
+    Uniform,
+    /// Row weight 1/y²: least squares of the relative error (y − ŷ)/y, for a target that is
+    /// never zero (drag). The fit then keeps a small target (the drag at trim, where thrust
+    /// balances it) as accurate as a large one; RE (Eq. 1) is still reported unweighted.
+    Relative,
+}
+
+impl FitWeight {
+    /// The name in a fits file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FitWeight::Uniform => "uniform",
+            FitWeight::Relative => "relative",
+        }
+    }
+
+    /// Row weights of the target `y` (`None` for uniform).
+    ///
+    /// # Errors
+    /// [`crate::Error::Invalid`] naming `field` and the first row whose target is 0 or not
+    /// finite, for relative weights.
+    pub fn row_weights(self, field: &str, y: &[f64]) -> crate::Result<Option<Vec<f64>>> {
+        match self {
+            FitWeight::Uniform => Ok(None),
+            FitWeight::Relative => y
+                .iter()
+                .enumerate()
+                .map(|(k, v)| {
+                    if v.is_finite() && *v != 0.0 {
+                        Ok(1.0 / (v * v))
+                    } else {
+                        Err(crate::Error::invalid(
+                            format!("{field} (weight \"relative\"), row {}", k + 1),
+                            v,
+                            "a finite target other than 0",
+                        ))
+                    }
+                })
+                .collect::<crate::Result<Vec<f64>>>()
+                .map(Some),
+        }
+    }
 }
 
 /// The twelve fits.

@@ -169,7 +169,7 @@ impl Design {
     }
 }
 
-fn check_vec(name: &str, v: &[f64], rows: usize) -> Result<()> {
+pub(crate) fn check_vec(name: &str, v: &[f64], rows: usize) -> Result<()> {
     if v.len() != rows {
         return Err(Error::invalid(
             format!("{name} length"),

@@ -33,6 +33,13 @@
 //! refitted. A candidate linearly dependent on the selection (new Cholesky pivot ≤ 1e-10 of
 //! its diagonal) is skipped.
 //!
+//! **Weights**: the aerodynamic drag is selected and fitted for its relative error (row
+//! weights 1/C_D², [`weight_of`], `weight = "relative"` in the fits file): drag is smallest
+//! near the trim, where the throttle balances it, so a uniform fit's absolute error of a few
+//! thousandths is a large share of it there (9 % at Table 6 point 1 on the default vehicle,
+//! 1.2 % weighted). The weighted Gram is XᵀWX (rows scaled by √w); the CV score of the drag is
+//! then the relative one.
+//!
 //! **Stopping**: the number of terms k ≤ `max_terms` minimises the K-fold cross-validated
 //! squared error, folds holding out whole grid lines: a row is in fold
 //! (i_Ma + i_α) mod K, i_Ma and i_α its Mach and α level indices, so every held-out row has
@@ -52,7 +59,7 @@
 //! the folds do not test between δT levels (the off-grid validation of the facade does).
 
 use crate::error::{Error, Result};
-use crate::fitset::{FitAll, FitSet, FitSpec, Table, TableKind, fit_all};
+use crate::fitset::{FitAll, FitSet, FitSpec, FitWeight, Table, TableKind, fit_all};
 use crate::lstsq::FitOptions;
 use crate::model::{COEFFICIENTS, VARIABLES, VehicleData};
 pub use crate::records::CoefficientSearch;
@@ -60,6 +67,11 @@ use crate::terms::TermList;
 
 /// Rows per accumulation chunk (fixed: the reduction order does not depend on threads).
 pub const CHUNK: usize = 4096;
+
+/// The default cap on terms per coefficient: 14, the fewest at which every engine
+/// coefficient's held-out RE is at least half the paper structure's on the default vehicle's
+/// Table 3 databases (12 leave C_Tc, C_Le and C_De just short; `docs/fit-search.md`).
+pub const DEFAULT_MAX_TERMS: usize = 14;
 
 /// Options of [`search_all`].
 #[derive(Clone, Debug, PartialEq)]
@@ -78,7 +90,7 @@ pub struct SearchOptions {
 impl Default for SearchOptions {
     fn default() -> Self {
         SearchOptions {
-            max_terms: 12,
+            max_terms: DEFAULT_MAX_TERMS,
             degree: 3,
             folds: 5,
             mass_flow_scale: None,
@@ -135,6 +147,9 @@ pub fn set_toml(set: &FitSet) -> String {
             f.target,
             terms.join(", ")
         ));
+        if f.weight != FitWeight::Uniform {
+            s.push_str(&format!("weight = {:?}\n", f.weight.as_str()));
+        }
     }
     s
 }
@@ -386,11 +401,13 @@ pub fn fold_of_rows(table: &Table, folds: usize) -> Vec<usize> {
 
 /// Accumulates the Grams of `terms` on `table` for `targets`, rows in fold `fold[r]`: per fold,
 /// chunks of [`CHUNK`] of its rows (in row order), each the augmented design A = [X | Y] and
-/// its AᵀA by faer's matmul (`Par::Seq`), summed in chunk order.
+/// its AᵀA by faer's matmul (`Par::Seq`), summed in chunk order; with `weights`, each row of A
+/// is scaled by √w (the weighted Gram XᵀWX).
 fn accumulate(
     table: &Table,
     terms: &[String],
     targets: &[&[f64]],
+    weights: Option<&[f64]>,
     fold: &[usize],
     folds: usize,
 ) -> Result<Grams> {
@@ -424,8 +441,17 @@ fn accumulate(
         let (m, x) = list.design_row_major(&refs)?;
         let mut a = Vec::with_capacity(m * q);
         for (k, &r) in rows.iter().enumerate() {
-            a.extend_from_slice(&x[k * p..(k + 1) * p]);
-            a.extend(targets.iter().map(|y| y[r]));
+            match weights {
+                None => {
+                    a.extend_from_slice(&x[k * p..(k + 1) * p]);
+                    a.extend(targets.iter().map(|y| y[r]));
+                }
+                Some(w) => {
+                    let s = w[r].sqrt();
+                    a.extend(x[k * p..(k + 1) * p].iter().map(|v| v * s));
+                    a.extend(targets.iter().map(|y| y[r] * s));
+                }
+            }
         }
         let am = MatRef::from_row_major_slice(&a, m, q);
         let mut g = Mat::<f64>::zeros(q, q);
@@ -670,6 +696,16 @@ fn search_library(gr: &Grams, folds: usize, max_terms: usize) -> Vec<(Vec<usize>
         .collect()
 }
 
+/// The row weights of a searched coefficient: the aerodynamic drag is fitted for its relative
+/// error (it is smallest where the vehicle trims, and the trim throttle balances it there).
+pub fn weight_of(name: &str) -> FitWeight {
+    if name == "c_drag_a" {
+        FitWeight::Relative
+    } else {
+        FitWeight::Uniform
+    }
+}
+
 fn spec_target(name: &str) -> (&'static str, TableKind, &'static str) {
     match name {
         "c_lift_a" => ("Eq. 2", TableKind::Aero, "c_lift"),
@@ -712,8 +748,10 @@ pub fn search_all(
         }
     }
     // Libraries shared by several targets: (library, table, coefficient names).
-    let groups: [(&[&str], &Table); 4] = [
-        (&["c_lift_a", "c_drag_a", "c_pitch_a"], aero),
+    // The relative-weighted drag has its own Gram (weighted rows).
+    let groups: [(&[&str], &Table); 5] = [
+        (&["c_lift_a", "c_pitch_a"], aero),
+        (&["c_drag_a"], aero),
         (&["c_side", "c_roll", "c_yaw"], aero),
         (
             &[
@@ -749,7 +787,8 @@ pub fn search_all(
         } else {
             &folds_engine
         };
-        let gr = accumulate(table, &lib, &targets, fold, opts.folds)?;
+        let weights = weight_of(names[0]).row_weights(&format!("search {}", names[0]), targets[0])?;
+        let gr = accumulate(table, &lib, &targets, weights.as_deref(), fold, opts.folds)?;
         let found = search_library(&gr, opts.folds, opts.max_terms);
         Ok(names
             .iter()
@@ -795,6 +834,7 @@ pub fn search_all(
                     table,
                     target: target.to_string(),
                     terms: s.terms.clone(),
+                    weight: weight_of(&s.name),
                 }
             })
             .collect(),
@@ -821,6 +861,30 @@ pub fn search_all(
 mod tests {
     use super::*;
     use std::collections::BTreeMap;
+
+    /// A searched set's fits file reads back as the same set, the drag's relative weight
+    /// included.
+    #[test]
+    fn set_toml_keeps_the_weights() {
+        let spec = |name: &str| {
+            let (equation, table, target) = spec_target(name);
+            FitSpec {
+                name: name.into(),
+                equation: equation.into(),
+                table,
+                target: target.into(),
+                terms: vec!["1".into(), "(alpha_deg-4)^2".into()],
+                weight: weight_of(name),
+            }
+        };
+        let set = FitSet {
+            fit: COEFFICIENTS.iter().map(|n| spec(n)).collect(),
+            rate: vec![],
+        };
+        let text = set_toml(&set);
+        assert!(text.contains("weight = \"relative\""), "{text}");
+        assert_eq!(FitSet::from_toml_str(&text).unwrap(), set);
+    }
 
     #[test]
     fn libraries_respect_the_symmetry() {

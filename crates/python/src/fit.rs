@@ -487,7 +487,7 @@ impl PyModel {
 /// search : bool, default False
 ///     Search each coefficient's structure, as ``ahv fit --search`` (not with
 ///     ``fits_toml``).
-/// max_terms : int, default 12
+/// max_terms : int, default 14
 ///     Most terms per coefficient of the search.
 /// degree : int, default 3
 ///     Highest polynomial degree of the search's candidate library.
@@ -510,7 +510,7 @@ impl PyModel {
 /// RuntimeWarning
 ///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=12, degree=3)")]
+#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=14, degree=3)")]
 #[allow(clippy::too_many_arguments)]
 fn fit(
     py: Python<'_>,
@@ -586,7 +586,7 @@ fn fit_tables<'py>(
 /// search : bool, default False
 ///     Search each coefficient's structure, as ``ahv fit --search`` (not with
 ///     ``fits_toml``).
-/// max_terms : int, default 12
+/// max_terms : int, default 14
 ///     Most terms per coefficient of the search.
 /// degree : int, default 3
 ///     Highest polynomial degree of the search's candidate library.
@@ -613,7 +613,7 @@ fn fit_tables<'py>(
 /// RuntimeWarning
 ///     For each warning attached to the fitted model (e.g. rank deficiency).
 #[pyfunction]
-#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=12, degree=3)")]
+#[pyo3(signature = (aero_table, engine_table, *, folds=DEFAULT_FOLDS as i64, fits_toml=None, search=false, max_terms=DEFAULT_MAX_TERMS, degree=DEFAULT_DEGREE), text_signature = "(aero_table, engine_table, *, folds=5, fits_toml=None, search=False, max_terms=14, degree=3)")]
 #[allow(clippy::too_many_arguments)]
 fn fit_with_report<'py>(
     py: Python<'py>,

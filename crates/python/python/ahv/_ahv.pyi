@@ -151,7 +151,7 @@ def fit(
     folds: int = 5,
     fits_toml: str | None = None,
     search: bool = False,
-    max_terms: int = 12,
+    max_terms: int = 14,
     degree: int = 3,
 ) -> Model: ...
 def fit_with_report(
@@ -161,7 +161,7 @@ def fit_with_report(
     folds: int = 5,
     fits_toml: str | None = None,
     search: bool = False,
-    max_terms: int = 12,
+    max_terms: int = 14,
     degree: int = 3,
 ) -> tuple[Model, dict[str, Any]]:
     """`fit` and its report: the keys of `ahv fit --json` (re_percent, cv_re_percent, rows,
