@@ -22,13 +22,15 @@ const FIT_AFTER: &str = "Modes:
      c_thrust_c, c_thrust_n, c_lift_e, c_drag_e, c_pitch_e, fuel_flow. --report writes a
      Markdown report with the RE table beside the paper's Table 5 and a predicted-vs-data SVG.
      With --search the structure of each coefficient is searched instead (see docs/fit-search.md):
-       ahv fit --aero aero.csv --engine engine.csv --search [--max-terms 12] [--degree 3] [--folds 5] --out model.json
+       ahv fit --aero aero.csv --engine engine.csv --search [--max-terms 14] [--degree 3] [--folds 5] --out model.json
      per coefficient a library of products of its variables up to --degree (symmetric: C_Y, C_l,
      C_n odd and C_L, C_D, C_m even under the joint flip of beta, dr, de1-de2; engine terms in
      Ma cos(beta), even in beta), sqrt(M), hinges max(0, dT - k) at interior dT levels, and for
      fuel flow the US76 factor rho*V; orthogonal matching pursuit picks terms one at a time and
      5-fold cross-validation holding out whole grid lines ((Mach level + alpha level) mod K)
-     picks how many (at most --max-terms). The output is an ordinary ahv-model/1 file.
+     picks how many (at most --max-terms). The drag C_Da is fitted for its relative error
+     (weights 1/C_D^2: it is smallest at trim, where the throttle balances it; `weight =
+     \"relative\"` in the fits file). The output is an ordinary ahv-model/1 file.
      --report adds, for the paper structures (and the searched ones with --search): training RE
      and held-out RE on --validation-points random points inside the tables' box computed by the
      aero and engine code of --config (the vehicle the CSVs came from), the largest error and

@@ -4,7 +4,9 @@
 
 pub use crate::columns::Table;
 use crate::error::{Error, Result};
-pub use crate::fitsfile::{BUILTIN_FITS_TOML, EXTENDED_FITS_TOML, FitSet, FitSpec, FitWeight, TableKind};
+pub use crate::fitsfile::{
+    BUILTIN_FITS_TOML, EXTENDED_FITS_TOML, FitSet, FitSpec, FitWeight, TableKind,
+};
 use crate::lstsq::{Design, FitOptions, LeastSquares, least_squares};
 use crate::model::{
     COEFFICIENTS, CoefficientModel, Coefficients, Interval, Model, VARIABLES, Validity, VehicleData,
@@ -454,7 +456,10 @@ mod tests {
         let err = fit_spec(&spec(FitWeight::Relative), &table, &empty, &opts)
             .unwrap_err()
             .to_string();
-        assert!(err.contains("fit c_drag_a (weight \"relative\"), row 8"), "{err}");
+        assert!(
+            err.contains("fit c_drag_a (weight \"relative\"), row 8"),
+            "{err}"
+        );
     }
 
     #[test]

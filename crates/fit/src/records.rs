@@ -14,7 +14,9 @@ pub struct CoefficientSearch {
     pub library: usize,
     /// The selected terms, in selection order.
     pub terms: Vec<String>,
-    /// Cross-validated RE in percent after 1, 2, ... terms (the OMP path on the folds).
+    /// Cross-validated RE in percent after 1, 2, ... terms (the OMP path on the folds); for a
+    /// relative-weighted coefficient (the drag) the RE of the weighted rows, i.e. the RMS
+    /// relative error in percent.
     pub cv_re_path_percent: Vec<f64>,
 }
 

@@ -787,7 +787,8 @@ pub fn search_all(
         } else {
             &folds_engine
         };
-        let weights = weight_of(names[0]).row_weights(&format!("search {}", names[0]), targets[0])?;
+        let weights =
+            weight_of(names[0]).row_weights(&format!("search {}", names[0]), targets[0])?;
         let gr = accumulate(table, &lib, &targets, weights.as_deref(), fold, opts.folds)?;
         let found = search_library(&gr, opts.folds, opts.max_terms);
         Ok(names
