@@ -3,7 +3,8 @@
 //!   cross-validation, as `ahv reproduce` fits) on the paper grids' databases in memory
 //!   (616 005 aero rows, the `ok` rows of 81 081 engine rows), on a 2-thread pool; target ≤ 1 s;
 //! - `pipeline/search_table3_2_threads`: the structure search of `ahv fit --search` (12
-//!   coefficients, ≤ 12 terms, degree 3, 5 grouped folds, then the fits of the selected terms)
+//!   coefficients, ≤ 14 terms, degree 3, 5 grouped folds, the drag relative-weighted, then the
+//!   fits of the selected terms)
 //!   on the same databases, 2 threads; target ≤ 5 s;
 //! - `pipeline/design_quick` and `pipeline/design_paper`: one whole design through the pipeline
 //!   with a configuration patch (validate, mesh, aero database, engine database, the twelve fits,

@@ -399,24 +399,25 @@ pub fn fold_of_rows(table: &Table, folds: usize) -> Vec<usize> {
         .collect()
 }
 
-/// Accumulates the Grams of `terms` on `table` for `targets`, rows in fold `fold[r]`: per fold,
-/// chunks of [`CHUNK`] of its rows (in row order), each the augmented design A = [X | Y] and
-/// its AᵀA by faer's matmul (`Par::Seq`), summed in chunk order; with `weights`, each row of A
-/// is scaled by √w (the weighted Gram XᵀWX).
+/// One set of targets of [`accumulate`] sharing row weights (`None`: all 1).
+type TargetSet<'a> = (Vec<&'a [f64]>, Option<Vec<f64>>);
+
+/// Accumulates the Grams of `terms` on `table` for each target set, rows in fold `fold[r]`: per
+/// fold, chunks of [`CHUNK`] of its rows (in row order), the design X of a chunk evaluated
+/// once, and per set the augmented design A = [X | Y] (each row scaled by √w when the set has
+/// weights: the weighted Gram XᵀWX) and its AᵀA by faer's matmul (`Par::Seq`), summed in chunk
+/// order.
 fn accumulate(
     table: &Table,
     terms: &[String],
-    targets: &[&[f64]],
-    weights: Option<&[f64]>,
+    sets: &[TargetSet<'_>],
     fold: &[usize],
     folds: usize,
-) -> Result<Grams> {
+) -> Result<Vec<Grams>> {
     use faer::linalg::matmul::matmul;
     use faer::{Accum, Mat, MatRef, Par};
     let list = TermList::from_strings(terms, &VARIABLES)?;
     let p = list.len();
-    let nt = targets.len();
-    let q = p + nt;
     let n = table.rows();
     let zeros = vec![0.0; n];
     let cols: Vec<&[f64]> = VARIABLES
@@ -432,68 +433,89 @@ fn accumulate(
         .enumerate()
         .flat_map(|(f, rows)| rows.chunks(CHUNK).map(move |c| (f, c)))
         .collect();
-    let chunk = |(f, rows): &(usize, &[usize])| -> Result<(usize, Mat<f64>)> {
+    let chunk = |(f, rows): &(usize, &[usize])| -> Result<(usize, Vec<Mat<f64>>)> {
         let sub: Vec<Vec<f64>> = cols
             .iter()
             .map(|c| rows.iter().map(|&r| c[r]).collect())
             .collect();
         let refs: Vec<&[f64]> = sub.iter().map(Vec::as_slice).collect();
         let (m, x) = list.design_row_major(&refs)?;
-        let mut a = Vec::with_capacity(m * q);
-        for (k, &r) in rows.iter().enumerate() {
-            match weights {
-                None => {
-                    a.extend_from_slice(&x[k * p..(k + 1) * p]);
-                    a.extend(targets.iter().map(|y| y[r]));
-                }
-                Some(w) => {
-                    let s = w[r].sqrt();
-                    a.extend(x[k * p..(k + 1) * p].iter().map(|v| v * s));
-                    a.extend(targets.iter().map(|y| y[r] * s));
+        let mut out = Vec::with_capacity(sets.len());
+        for (targets, weights) in sets {
+            let q = p + targets.len();
+            let mut a = Vec::with_capacity(m * q);
+            for (k, &r) in rows.iter().enumerate() {
+                match weights {
+                    None => {
+                        a.extend_from_slice(&x[k * p..(k + 1) * p]);
+                        a.extend(targets.iter().map(|y| y[r]));
+                    }
+                    Some(w) => {
+                        let s = w[r].sqrt();
+                        a.extend(x[k * p..(k + 1) * p].iter().map(|v| v * s));
+                        a.extend(targets.iter().map(|y| y[r] * s));
+                    }
                 }
             }
+            let am = MatRef::from_row_major_slice(&a, m, q);
+            let mut g = Mat::<f64>::zeros(q, q);
+            matmul(
+                g.as_mut(),
+                Accum::Replace,
+                am.transpose(),
+                am,
+                1.0,
+                Par::Seq,
+            );
+            out.push(g);
         }
-        let am = MatRef::from_row_major_slice(&a, m, q);
-        let mut g = Mat::<f64>::zeros(q, q);
-        matmul(
-            g.as_mut(),
-            Accum::Replace,
-            am.transpose(),
-            am,
-            1.0,
-            Par::Seq,
-        );
-        Ok((*f, g))
+        Ok((*f, out))
     };
     #[cfg(feature = "rayon")]
-    let parts: Vec<Result<(usize, Mat<f64>)>> = {
+    let parts: Vec<Result<(usize, Vec<Mat<f64>>)>> = {
         use rayon::prelude::*;
         jobs.par_iter().map(chunk).collect()
     };
     #[cfg(not(feature = "rayon"))]
-    let parts: Vec<Result<(usize, Mat<f64>)>> = jobs.iter().map(chunk).collect();
-    let mut aug: Vec<Mat<f64>> = (0..folds).map(|_| Mat::zeros(q, q)).collect();
+    let parts: Vec<Result<(usize, Vec<Mat<f64>>)>> = jobs.iter().map(chunk).collect();
+    let mut aug: Vec<Vec<Mat<f64>>> = sets
+        .iter()
+        .map(|(t, _)| {
+            (0..folds)
+                .map(|_| Mat::zeros(p + t.len(), p + t.len()))
+                .collect()
+        })
+        .collect();
     for part in parts {
-        let (f, g) = part?;
-        aug[f] += g;
-    }
-    let mut total = Grams::zero(p, folds, nt);
-    for (f, m) in aug.iter().enumerate() {
-        for i in 0..p {
-            for j in 0..p {
-                // Symmetric by construction up to rounding: take the upper triangle.
-                let (a, b) = if i <= j { (i, j) } else { (j, i) };
-                total.g[f][i * p + j] = m[(a, b)];
-            }
-            for t in 0..nt {
-                total.b[f][t][i] = m[(i, p + t)];
-            }
-        }
-        for t in 0..nt {
-            total.yy[f][t] = m[(p + t, p + t)];
+        let (f, gs) = part?;
+        for (acc, g) in aug.iter_mut().zip(gs) {
+            acc[f] += g;
         }
     }
-    Ok(total)
+    Ok(sets
+        .iter()
+        .zip(&aug)
+        .map(|((targets, _), per_fold)| {
+            let nt = targets.len();
+            let mut total = Grams::zero(p, folds, nt);
+            for (f, m) in per_fold.iter().enumerate() {
+                for i in 0..p {
+                    for j in 0..p {
+                        // Symmetric by construction up to rounding: take the upper triangle.
+                        let (a, b) = if i <= j { (i, j) } else { (j, i) };
+                        total.g[f][i * p + j] = m[(a, b)];
+                    }
+                    for t in 0..nt {
+                        total.b[f][t][i] = m[(i, p + t)];
+                    }
+                }
+                for t in 0..nt {
+                    total.yy[f][t] = m[(p + t, p + t)];
+                }
+            }
+            total
+        })
+        .collect())
 }
 
 /// One step of an OMP path: the selected columns and their least-squares coefficients.
@@ -748,10 +770,8 @@ pub fn search_all(
         }
     }
     // Libraries shared by several targets: (library, table, coefficient names).
-    // The relative-weighted drag has its own Gram (weighted rows).
-    let groups: [(&[&str], &Table); 5] = [
-        (&["c_lift_a", "c_pitch_a"], aero),
-        (&["c_drag_a"], aero),
+    let groups: [(&[&str], &Table); 4] = [
+        (&["c_lift_a", "c_drag_a", "c_pitch_a"], aero),
         (&["c_side", "c_roll", "c_yaw"], aero),
         (
             &[
@@ -787,13 +807,36 @@ pub fn search_all(
         } else {
             &folds_engine
         };
-        let weights =
-            weight_of(names[0]).row_weights(&format!("search {}", names[0]), targets[0])?;
-        let gr = accumulate(table, &lib, &targets, weights.as_deref(), fold, opts.folds)?;
-        let found = search_library(&gr, opts.folds, opts.max_terms);
+        // Targets sharing row weights share a Gram; the design is evaluated once for all.
+        let mut classes: Vec<(FitWeight, Vec<usize>)> = vec![];
+        for (k, n) in names.iter().enumerate() {
+            let w = weight_of(n);
+            match classes.iter_mut().find(|(c, _)| *c == w) {
+                Some((_, ks)) => ks.push(k),
+                None => classes.push((w, vec![k])),
+            }
+        }
+        let sets = classes
+            .iter()
+            .map(|(w, ks)| {
+                let ts: Vec<&[f64]> = ks.iter().map(|&k| targets[k]).collect();
+                let weights = w.row_weights(&format!("search {}", names[ks[0]]), ts[0])?;
+                Ok((ts, weights))
+            })
+            .collect::<Result<Vec<TargetSet<'_>>>>()?;
+        let grams = accumulate(table, &lib, &sets, fold, opts.folds)?;
+        let mut found: Vec<Option<(Vec<usize>, Vec<f64>)>> = vec![None; names.len()];
+        for ((_, ks), gr) in classes.iter().zip(&grams) {
+            for (&k, r) in ks
+                .iter()
+                .zip(search_library(gr, opts.folds, opts.max_terms))
+            {
+                found[k] = Some(r);
+            }
+        }
         Ok(names
             .iter()
-            .zip(found)
+            .zip(found.into_iter().flatten())
             .map(|(n, (support, cv))| {
                 (
                     n.to_string(),
