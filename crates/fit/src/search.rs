@@ -872,13 +872,18 @@ pub fn search_all(
             .iter()
             .map(|s| {
                 let (equation, table, target) = spec_target(&s.name);
+                let weight = weight_of(&s.name);
+                let how = match weight {
+                    FitWeight::Uniform => "searched",
+                    FitWeight::Relative => "searched, relative error",
+                };
                 FitSpec {
                     name: s.name.clone(),
-                    equation: format!("{equation} (searched)"),
+                    equation: format!("{equation} ({how})"),
                     table,
                     target: target.to_string(),
                     terms: s.terms.clone(),
-                    weight: weight_of(&s.name),
+                    weight,
                 }
             })
             .collect(),
