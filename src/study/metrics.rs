@@ -535,6 +535,11 @@ fn cruise_metrics(
 mod tests {
     use super::*;
 
+    /// A study from its TOML text (no `from` files).
+    fn study(text: &str) -> Study {
+        Study::from_toml_str(text, &|_| Err(std::io::ErrorKind::NotFound.into())).unwrap()
+    }
+
     #[test]
     fn derivatives_of_the_published_model_have_the_papers_signs_and_converge() {
         // The paper (Li, Lin & Xu 2011, Sec. 3) reports C_m,alpha > 0, C_n,beta > 0 and
@@ -592,7 +597,7 @@ values = [2.0]
 [metrics]
 cruise = [[1788.2, 24.4]]
 "#;
-        let s = Study::from_toml_str(text, &|_| Err(std::io::ErrorKind::NotFound.into())).unwrap();
+        let s = study(text);
         let d = s.evaluate(0, &[2.0]);
         assert_eq!(d.status, DesignStatus::Ok, "{:?}", d.error);
         let m = d.metrics.unwrap();
@@ -721,7 +726,7 @@ values = [2.0]
 cruise = [[1788.2, 24.4]]
 thrust_phi = [0.1, 0.5]
 "#;
-        let s = Study::from_toml_str(text, &|_| Err(std::io::ErrorKind::NotFound.into())).unwrap();
+        let s = study(text);
         let d = s.evaluate(0, &[2.0]);
         assert_eq!(d.status, DesignStatus::Ok, "{:?}", d.error);
         let cells = s.metric_cells(&d);
@@ -806,8 +811,7 @@ thrust_phi = [0.1, 0.5]
     #[test]
     fn the_engine_design_study_and_its_finding() {
         let text = include_str!("../../docs/studies/engine_design.toml");
-        let no_file = |_: &str| Err(std::io::ErrorKind::NotFound.into());
-        let s = Study::from_toml_str(text, &no_file).unwrap();
+        let s = study(text);
         assert_eq!(s.design_count(), 864);
         let names: Vec<&str> = s.parameters.iter().map(|p| p.path.as_str()).collect();
         assert_eq!(
@@ -827,11 +831,7 @@ thrust_phi = [0.1, 0.5]
             s.designs.iter().any(|d| d[..5] == base[..5]),
             "{base:?} not a design"
         );
-        let quick = Study::from_toml_str(
-            &text.replace("fidelity = \"standard\"", "fidelity = \"quick\""),
-            &no_file,
-        )
-        .unwrap();
+        let quick = study(&text.replace("fidelity = \"standard\"", "fidelity = \"quick\""));
         let metrics = |v: [f64; 6]| {
             let d = quick.evaluate(0, &v);
             assert_eq!(d.status, DesignStatus::Ok, "{v:?}: {:?}", d.error);
@@ -868,8 +868,7 @@ thrust_phi = [0.1, 0.5]
     #[test]
     fn a_study_over_components_runs() {
         let text = include_str!("../../docs/studies/hyper_x_inlet.toml");
-        let no_file = |_: &str| Err(std::io::ErrorKind::NotFound.into());
-        let s = Study::from_toml_str(text, &no_file).unwrap();
+        let s = study(text);
         assert_eq!(s.design_count(), 9);
         assert_eq!(s.base_values(), vec![0.55, 7.0]);
         let d = s.evaluate(0, &[0.52, 6.0]);

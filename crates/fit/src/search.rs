@@ -445,17 +445,10 @@ fn accumulate(
             let q = p + targets.len();
             let mut a = Vec::with_capacity(m * q);
             for (k, &r) in rows.iter().enumerate() {
-                match weights {
-                    None => {
-                        a.extend_from_slice(&x[k * p..(k + 1) * p]);
-                        a.extend(targets.iter().map(|y| y[r]));
-                    }
-                    Some(w) => {
-                        let s = w[r].sqrt();
-                        a.extend(x[k * p..(k + 1) * p].iter().map(|v| v * s));
-                        a.extend(targets.iter().map(|y| y[r] * s));
-                    }
-                }
+                // × 1 is exact: unweighted rows keep their bits.
+                let s = weights.as_ref().map_or(1.0, |w| w[r].sqrt());
+                a.extend(x[k * p..(k + 1) * p].iter().map(|v| v * s));
+                a.extend(targets.iter().map(|y| y[r] * s));
             }
             let am = MatRef::from_row_major_slice(&a, m, q);
             let mut g = Mat::<f64>::zeros(q, q);
