@@ -90,3 +90,25 @@ def test_search_options_are_checked(tables):
         ahv.fit(aero, engine, search=True, max_terms=0)
     with pytest.raises(ahv.InputError, match="coefficient"):
         ahv.search_library(aero, engine, "c_lift")
+
+
+def test_searched_drag_is_numpys_relative_least_squares(tables):
+    """The searched C_Da is fitted for its relative error: its coefficients are numpy's least
+    squares of the rows scaled by 1/C_D (weights 1/C_D^2) on the same terms, to 1e-8 relative,
+    and differ from the uniform least squares (so the check is not vacuous)."""
+    aero, engine = tables
+    model, _ = ahv.fit_with_report(aero, engine, search=True, max_terms=8)
+    c = model.to_dict()["coefficients"]["c_drag_a"]
+    cols = {k: np.asarray(v, dtype=float) for k, v in aero.items()
+            if k in ("mach", "alpha_deg", "beta_deg", "de1_deg", "de2_deg", "dr_deg")}
+    n = len(cols["mach"])
+    # The search's aero terms are polynomials of centred variables: Python expressions once
+    # `^` is `**`.
+    x = np.column_stack([np.broadcast_to(eval(t.replace("^", "**"), {}, dict(cols)), (n,))
+                         for t in c["terms"]]).astype(float)
+    y = np.asarray(aero["c_drag"], dtype=float)
+    rel, *_ = np.linalg.lstsq(x / y[:, None], np.ones(n), rcond=None)
+    uni, *_ = np.linalg.lstsq(x, y, rcond=None)
+    got = np.asarray(c["values"])
+    assert np.allclose(got, rel, rtol=1e-8, atol=1e-8 * np.abs(rel).max())
+    assert not np.allclose(got, uni, rtol=1e-6, atol=1e-6 * np.abs(uni).max())
